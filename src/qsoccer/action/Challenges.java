@@ -1,0 +1,33 @@
+package qsoccer.action;
+
+import qsoccer.geom.Planar;
+import qsoccer.match.Match;
+import qsoccer.match.Player;
+
+/** Behaviours of the interception actions (26-27): close in on the carrier, then tackle. */
+final class Challenges {
+    private Challenges() {}
+
+    /** Runs at the believed ball; once it looks within reach, asks the match for the tackle. */
+    static Behaviour tackle(boolean sliding, Action action) {
+        // Commit a little inside the true reach, since the ball's position is only perceived.
+        double commit = (sliding ? Match.SLIDE_REACH : Match.TACKLE_REACH) * 0.9;
+        return (c, p) -> {
+            Match m = c.match();
+            if (m.controller() >= 0 && m.player(m.controller()).side == p.side) {
+                return true;
+            }
+            double bx = c.ballX(p);
+            double by = c.ballY(p);
+            if (Planar.dist2(p.x, p.y, bx, by) <= commit * commit && m.controller() >= 0) {
+                m.tackle(p.index, sliding, action.id());
+                return true;
+            }
+            p.runTo(bx, by, p.topSpeed);
+            return false;
+        };
+    }
+
+    static final Behaviour TACKLE = tackle(false, Action.TACKLE);
+    static final Behaviour SLIDING = tackle(true, Action.SLIDING);
+}

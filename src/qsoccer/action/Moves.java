@@ -1,0 +1,368 @@
+package qsoccer.action;
+
+import qsoccer.geom.Angles;
+import qsoccer.geom.Planar;
+import qsoccer.match.Player;
+import qsoccer.match.Role;
+import qsoccer.perception.Memory;
+import qsoccer.physics.Pitch;
+
+/** Behaviours of the movement actions (1-14 and 28): where to run, or where to take the ball. */
+final class Moves {
+    private Moves() {}
+
+    /** Speed share for repositioning runs that need no sprint. */
+    static final double JOG = 0.7;
+
+    /** Runs to (x, y) at a share of top speed; on arrival turns to the ball. Returns arrival. */
+    static boolean runTo(ActionContext c, Player p, double x, double y, double share) {
+        x = ActionContext.clampX(x);
+        y = ActionContext.clampY(y);
+        if (Planar.dist2(p.x, p.y, x, y) < 0.5 * 0.5) {
+            faceBall(c, p);
+            return true;
+        }
+        p.runTo(x, y, p.topSpeed * share);
+        return false;
+    }
+
+    /** Stands, turning to where he believes the ball is. */
+    static void faceBall(ActionContext c, Player p) {
+        p.standFacingPoint(c.ballX(p), c.ballY(p));
+    }
+
+    /** Carries the ball toward (x, y); returns true on arrival or if the ball was lost. */
+    static boolean dribbleTo(ActionContext c, Player p, double x, double y, double share) {
+        if (!c.hasBall(p)) {
+            return true;
+        }
+        x = ActionContext.clampX(x);
+        y = ActionContext.clampY(y);
+        double dx = x - p.x;
+        double dy = y - p.y;
+        double d = Math.sqrt(dx * dx + dy * dy);
+        if (d < 1.0) {
+            p.standFacing(p.heading);
+            return true;
+        }
+        // Swerve: push the run away from the nearest known opponent ahead within 6 m.
+        int j = c.nearestKnownOpponent(p, p.x + dx / d * 3, p.y + dy / d * 3);
+        if (j >= 0) {
+            Memory m = c.memory(p.index);
+            double ox = m.x(j) - p.x;
+            double oy = m.y(j) - p.y;
+            double od = Math.sqrt(ox * ox + oy * oy);
+            double ahead = (ox * dx + oy * dy) / d;
+            if (od < 6.0 && ahead > 0) {
+                // Unit normal pointing away from the opponent.
+                double nx = -dy / d;
+                double ny = dx / d;
+                if (nx * ox + ny * oy > 0) {
+                    nx = -nx;
+                    ny = -ny;
+                }
+                double push = (6.0 - od) * 0.8;
+                x = p.x + dx / d * 4 + nx * push;
+                y = p.y + dy / d * 4 + ny * push;
+            }
+        }
+        p.runTo(ActionContext.clampX(x), ActionContext.clampY(y), p.topSpeed * share);
+        return false;
+    }
+
+    /** 1: turn on the spot to face the ball. */
+    static final Behaviour TURN_TO_BALL = (c, p) -> {
+        double b = ActionContext.bearing(p, c.ballX(p), c.ballY(p));
+        p.standFacing(b);
+        return Math.abs(Angles.diff(b, p.heading)) < Angles.rad(10);
+    };
+
+    /**
+     * 2: stand between the ball and the own goal, 4 m from the ball; a goalkeeper instead steps
+     * off his line onto the ball's line to the goal centre, up to 3 m out, to narrow the angle.
+     */
+    static final Behaviour BLOCKING_SHOOT = (c, p) -> {
+        double bx = c.ballX(p);
+        double by = c.ballY(p);
+        double gx = ActionContext.ownGoalX(p);
+        if (p.role == Role.GK) {
+            double dx = bx - gx;
+            double dy = by;
+            double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+            double out = Math.min(3.0, 0.12 * d + 0.5);
+            runTo(c, p, gx + dx / d * out, dy / d * out, 1.0);
+            return false;
+        }
+        double dx = gx - bx;
+        double dy = -by;
+        double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+        double k = Math.min(4.0, d * 0.5) / d;
+        runTo(c, p, bx + dx * k, by + dy * k, 1.0);
+        return false;
+    };
+
+    /** 3: return to the formation position. */
+    static final Behaviour ZONE_DEFENSE = (c, p) -> runTo(c, p, c.homeX(p), c.homeY(p), JOG);
+
+    /** 4: pick the known opponent nearest one's zone, then keep 2 m goal-side of him. */
+    static final Behaviour MAN_TO_MAN = new Behaviour() {
+        @Override
+        public void start(ActionContext c, Player p) {
+            p.actionTarget = c.nearestKnownOutfieldOpponent(p, c.homeX(p), c.homeY(p));
+        }
+
+        @Override
+        public boolean tick(ActionContext c, Player p) {
+            if (p.actionTarget < 0) {
+                return ZONE_DEFENSE.tick(c, p);
+            }
+            Memory m = c.memory(p.index);
+            double ox = m.x(p.actionTarget);
+            double oy = m.y(p.actionTarget);
+            double gx = ActionContext.ownGoalX(p);
+            double dx = gx - ox;
+            double dy = -oy;
+            double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+            runTo(c, p, ox + dx / d * 2.0, oy + dy / d * 2.0, 0.9);
+            return false;
+        }
+    };
+
+    /** 5: mark the nearest known opponent 1.5 m from him on his line to the ball. */
+    static final Behaviour MARKING = new Behaviour() {
+        @Override
+        public void start(ActionContext c, Player p) {
+            p.actionTarget = c.nearestKnownOutfieldOpponent(p, p.x, p.y);
+        }
+
+        @Override
+        public boolean tick(ActionContext c, Player p) {
+            if (p.actionTarget < 0) {
+                return ZONE_DEFENSE.tick(c, p);
+            }
+            Memory m = c.memory(p.index);
+            double ox = m.x(p.actionTarget);
+            double oy = m.y(p.actionTarget);
+            double dx = c.ballX(p) - ox;
+            double dy = c.ballY(p) - oy;
+            double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+            double k = Math.min(1.5, d) / d;
+            runTo(c, p, ox + dx * k, oy + dy * k, 1.0);
+            return false;
+        }
+    };
+
+    /** 6: press the ball carrier: run at him and stop 1 m short, facing him; a loose ball he runs onto. */
+    static final Behaviour DEFENSE_1 = (c, p) -> {
+        double bx = c.ballX(p);
+        double by = c.ballY(p);
+        if (c.match().controller() < 0) {
+            return chase(c, p);
+        }
+        double d = Planar.dist(p.x, p.y, bx, by);
+        if (d < 1.2) {
+            faceBall(c, p);
+            return false;
+        }
+        double k = (d - 1.0) / d;
+        p.runTo(p.x + (bx - p.x) * k, p.y + (by - p.y) * k, p.topSpeed);
+        return false;
+    };
+
+    /** 7: hold the line: on the ball-to-goal line at the depth of one's formation line. */
+    static final Behaviour DEFENSE_2 = (c, p) -> {
+        int s = p.side.attackSign();
+        double bx = s * c.ballX(p);
+        double by = s * c.ballY(p);
+        double lineX = Math.min(s * c.homeX(p), bx - 3.0);
+        lineX = Math.max(lineX, -Pitch.HALF_LENGTH + 3.0);
+        // Point at x' = lineX on the segment from the ball to the own goal centre, nudged to one's own side.
+        double gx = -Pitch.HALF_LENGTH;
+        double t = (bx - lineX) / Math.max(1e-6, bx - gx);
+        double y = by + (0 - by) * Math.max(0, Math.min(1, t));
+        y = 0.6 * y + 0.4 * s * c.homeY(p);
+        runTo(c, p, s * lineX, s * y, 0.9);
+        return false;
+    };
+
+    /** 8: cover 7 m behind the teammate nearest the ball, toward the own goal. */
+    static final Behaviour DEFENSE_3 = (c, p) -> {
+        double bx = c.ballX(p);
+        double by = c.ballY(p);
+        int t = c.nearestKnownTeammate(p, bx, by);
+        double px;
+        double py;
+        if (t < 0) {
+            px = bx;
+            py = by;
+        } else {
+            Memory m = c.memory(p.index);
+            px = m.x(t);
+            py = m.y(t);
+        }
+        double gx = ActionContext.ownGoalX(p);
+        double dx = gx - px;
+        double dy = -py;
+        double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+        double k = Math.min(7.0, d * 0.6) / d;
+        runTo(c, p, px + dx * k, py + dy * k, 0.9);
+        return false;
+    };
+
+    /**
+     * 9: without the ball, the one who should go for it chases it: a player who knows a teammate
+     * nearer the ball by 2 m or more keeps his zone instead, so that a team does not swarm, and
+     * one whose teammate holds it (the referee's call, known to all) comes to support him. With
+     * the ball, he shields it: he eases away from the nearest opponent he knows of.
+     */
+    static final Behaviour CHASE_BALL = (c, p) -> {
+        if (c.hasBall(p)) {
+            int j = c.nearestKnownOpponent(p, p.x, p.y);
+            if (j < 0) {
+                p.standFacing(p.heading);
+                return false;
+            }
+            Memory m = c.memory(p.index);
+            double ax = p.x - m.x(j);
+            double ay = p.y - m.y(j);
+            double d = Math.max(1e-6, Math.sqrt(ax * ax + ay * ay));
+            p.runTo(ActionContext.clampX(p.x + ax / d * 3), ActionContext.clampY(p.y + ay / d * 3), 2.5);
+            return false;
+        }
+        int holder = c.match().controller();
+        if (holder >= 0 && c.match().player(holder).side == p.side) {
+            // A teammate has it: come to help him, as attack type 3 does.
+            Moves.ATTACK_3.tick(c, p);
+            return false;
+        }
+        if (!firstToBall(c, p)) {
+            ZONE_DEFENSE.tick(c, p);
+            return false;
+        }
+        return chase(c, p);
+    };
+
+    /** Whether no teammate p knows of is nearer the believed ball by 2 m or more. */
+    static boolean firstToBall(ActionContext c, Player p) {
+        double bx = c.ballX(p);
+        double by = c.ballY(p);
+        int t = c.nearestKnownTeammate(p, bx, by);
+        if (t < 0) {
+            return true;
+        }
+        Memory m = c.memory(p.index);
+        return Planar.dist(m.x(t), m.y(t), bx, by) + 2.0 > Planar.dist(p.x, p.y, bx, by);
+    }
+
+    /** Runs to meet the ball where its believed motion takes it. */
+    static boolean chase(ActionContext c, Player p) {
+        Memory m = c.memory(p.index);
+        double bx = c.ballX(p);
+        double by = c.ballY(p);
+        double d = Planar.dist(p.x, p.y, bx, by);
+        double lead = Math.min(1.5, d / p.topSpeed);
+        p.runTo(ActionContext.clampX(bx + m.ballVx() * lead * 0.7),
+                ActionContext.clampY(by + m.ballVy() * lead * 0.7), p.topSpeed);
+        return false;
+    }
+
+    /** 10: the point near one's position farthest from known opponents (8 candidates). */
+    static final Behaviour FINDING_SPACE = new Behaviour() {
+        @Override
+        public void start(ActionContext c, Player p) {
+            int s = p.side.attackSign();
+            double hx = c.hasBall(p) ? p.x + s * 6 : c.homeX(p) + s * 4;
+            double hy = c.hasBall(p) ? p.y : c.homeY(p);
+            double bestX = hx;
+            double bestY = hy;
+            double bestGap = c.opponentGap(p, hx, hy);
+            for (int k = 0; k < 8; k++) {
+                double a = k * Math.PI / 4;
+                double cx = ActionContext.clampX(hx + Math.cos(a) * 8);
+                double cy = ActionContext.clampY(hy + Math.sin(a) * 8);
+                double gap = c.opponentGap(p, cx, cy) + 0.15 * s * (cx - hx);
+                if (gap > bestGap) {
+                    bestGap = gap;
+                    bestX = cx;
+                    bestY = cy;
+                }
+            }
+            p.actionX = bestX;
+            p.actionY = bestY;
+        }
+
+        @Override
+        public boolean tick(ActionContext c, Player p) {
+            if (c.hasBall(p)) {
+                return dribbleTo(c, p, p.actionX, p.actionY, 1.0);
+            }
+            return runTo(c, p, p.actionX, p.actionY, 0.9);
+        }
+    };
+
+    /** 11: toward the opponent penalty area. */
+    static final Behaviour ATTACK_1 = (c, p) -> {
+        double tx = ActionContext.wx(p, 42.0);
+        double ty = ActionContext.wy(p, Math.max(-14, Math.min(14, p.ownY())));
+        if (c.hasBall(p)) {
+            return dribbleTo(c, p, tx, ty, 1.0);
+        }
+        return runTo(c, p, tx, ty, 1.0);
+    };
+
+    /** 12: wide on one's wing, 15 m further up. */
+    static final Behaviour ATTACK_2 = (c, p) -> {
+        int s = p.side.attackSign();
+        double home = c.match().formation(p.side).baseY(p.slot);
+        double wing = (home != 0 ? Math.signum(home) : (p.ownY() >= 0 ? 1 : -1)) * 30.0;
+        double tx = s * Math.min(45.0, p.ownX() + 15.0);
+        double ty = s * wing;
+        if (c.hasBall(p)) {
+            return dribbleTo(c, p, tx, ty, 1.0);
+        }
+        return runTo(c, p, tx, ty, 1.0);
+    };
+
+    /** 13: 8 m behind the ball on one's side of it, to offer a safe pass; with the ball, drop back. */
+    static final Behaviour ATTACK_3 = (c, p) -> {
+        int s = p.side.attackSign();
+        if (c.hasBall(p)) {
+            return dribbleTo(c, p, p.x - s * 6.0, p.y, 0.6);
+        }
+        double bx = s * c.ballX(p);
+        double by = s * c.ballY(p);
+        double side = p.ownY() >= by ? 1 : -1;
+        return runTo(c, p, s * (bx - 8.0), s * (by + side * 6.0), 0.9);
+    };
+
+    /** 14: run with the ball at the opponent goal. */
+    static final Behaviour DRIBBLE = (c, p) -> {
+        int s = p.side.attackSign();
+        double tx = s * Math.min(p.ownX() + 10.0, Pitch.HALF_LENGTH - 6.0);
+        double ty = s * (p.ownY() * 0.8);
+        if (p.ownX() > Pitch.HALF_LENGTH - 8.0) {
+            ty = s * (p.ownY() * 0.5);
+        }
+        return dribbleTo(c, p, tx, ty, 1.0);
+    };
+
+    /** 28: without the ball turn 120 degrees toward the side the ball was last seen; with it, face the goal. */
+    static final Behaviour TURNING = new Behaviour() {
+        @Override
+        public void start(ActionContext c, Player p) {
+            if (c.hasBall(p)) {
+                p.actionX = ActionContext.bearing(p, ActionContext.oppGoalX(p), 0);
+            } else {
+                double toBall = Angles.diff(ActionContext.bearing(p, c.ballX(p), c.ballY(p)), p.heading);
+                double dir = toBall >= 0 ? 1 : -1;
+                p.actionX = Angles.wrap(p.heading + dir * Angles.rad(120));
+            }
+        }
+
+        @Override
+        public boolean tick(ActionContext c, Player p) {
+            p.standFacing(p.actionX);
+            return Math.abs(Angles.diff(p.actionX, p.heading)) < Angles.rad(8);
+        }
+    };
+}

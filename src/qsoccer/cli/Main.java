@@ -1,0 +1,71 @@
+package qsoccer.cli;
+
+import java.io.PrintStream;
+import java.util.Arrays;
+import java.util.List;
+
+import qsoccer.io.BadInputException;
+
+/** Entry point of {@code java -jar qsoccer.jar <command> [options]}. */
+public final class Main {
+    private Main() {}
+
+    static List<Command> commands() {
+        return List.of(new MatchCommand());
+    }
+
+    public static void main(String[] args) {
+        int code = run(args, System.out, System.err);
+        System.out.flush();
+        if (code != 0) {
+            System.exit(code);
+        }
+    }
+
+    /** Runs a command line; returns the exit code (0 ok, 2 user error, 1 internal error). */
+    public static int run(String[] args, PrintStream out, PrintStream err) {
+        if (args.length == 0 || args[0].equals("--help") || args[0].equals("-h") || args[0].equals("help")) {
+            usage(out);
+            return args.length == 0 ? 2 : 0;
+        }
+        Command cmd = null;
+        for (Command c : commands()) {
+            if (c.name().equals(args[0])) {
+                cmd = c;
+            }
+        }
+        if (cmd == null) {
+            err.println("qsoccer: unknown command \"" + args[0] + "\" (see qsoccer --help)");
+            return 2;
+        }
+        String[] rest = Arrays.copyOfRange(args, 1, args.length);
+        if (Arrays.asList(rest).contains("--help") || Arrays.asList(rest).contains("-h")) {
+            out.print(cmd.help());
+            return 0;
+        }
+        try {
+            return cmd.run(rest, out, err);
+        } catch (BadInputException e) {
+            err.println("qsoccer " + cmd.name() + ": " + e.getMessage());
+            return 2;
+        } catch (OutOfMemoryError e) {
+            err.println("qsoccer " + cmd.name() + ": out of memory (try a larger -Xmx)");
+            return 1;
+        } catch (RuntimeException e) {
+            // A bug, not the user's fault: still one line, with enough to report it.
+            err.println("qsoccer " + cmd.name() + ": internal error: " + e);
+            return 1;
+        }
+    }
+
+    private static void usage(PrintStream out) {
+        out.println("usage: java -jar qsoccer.jar <command> [options]");
+        out.println();
+        out.println("commands:");
+        for (Command c : commands()) {
+            out.printf("  %-11s %s%n", c.name(), c.summary());
+        }
+        out.println();
+        out.println("Each command takes --help.");
+    }
+}

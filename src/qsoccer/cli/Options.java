@@ -1,0 +1,147 @@
+package qsoccer.cli;
+
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.HashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.Set;
+
+import qsoccer.io.BadInputException;
+
+/**
+ * A command's parsed options: {@code --name value} pairs, {@code --flag}s and positional words.
+ * Unknown options and bad values become one-line {@link BadInputException}s naming the option.
+ */
+final class Options {
+    private final String command;
+    private final Map<String, String> values = new HashMap<>();
+    private final List<String> positional = new ArrayList<>();
+
+    private Options(String command) {
+        this.command = command;
+    }
+
+    /**
+     * Parses arguments.
+     *
+     * @param valued option names (without dashes) that take a value
+     * @param flags  option names that take none
+     */
+    static Options parse(String command, String[] args, Set<String> valued, Set<String> flags) {
+        Options o = new Options(command);
+        for (int i = 0; i < args.length; i++) {
+            String a = args[i];
+            if (a.startsWith("--")) {
+                String name = a.substring(2);
+                String inline = null;
+                int eq = name.indexOf('=');
+                if (eq >= 0) {
+                    inline = name.substring(eq + 1);
+                    name = name.substring(0, eq);
+                }
+                if (flags.contains(name)) {
+                    if (inline != null) {
+                        throw new BadInputException("--" + name + " takes no value");
+                    }
+                    o.values.put(name, "true");
+                } else if (valued.contains(name)) {
+                    String v = inline;
+                    if (v == null) {
+                        if (i + 1 >= args.length) {
+                            throw new BadInputException("--" + name + " needs a value");
+                        }
+                        v = args[++i];
+                    }
+                    if (o.values.containsKey(name)) {
+                        throw new BadInputException("--" + name + " is given twice");
+                    }
+                    o.values.put(name, v);
+                } else {
+                    throw new BadInputException(command + ": unknown option " + a.split("=", 2)[0]
+                            + " (see " + command + " --help)");
+                }
+            } else {
+                o.positional.add(a);
+            }
+        }
+        return o;
+    }
+
+    boolean has(String name) {
+        return values.containsKey(name);
+    }
+
+    String string(String name, String dflt) {
+        return values.getOrDefault(name, dflt);
+    }
+
+    boolean flag(String name) {
+        return values.containsKey(name);
+    }
+
+    List<String> positional() {
+        return positional;
+    }
+
+    /** A whole number in [min, max]. */
+    long integer(String name, long dflt, long min, long max) {
+        String v = values.get(name);
+        if (v == null) {
+            return dflt;
+        }
+        long n;
+        try {
+            n = Long.parseLong(v.trim());
+        } catch (NumberFormatException e) {
+            throw new BadInputException("--" + name + ": expected a whole number, got \"" + v + "\"");
+        }
+        if (n < min || n > max) {
+            throw new BadInputException("--" + name + ": must be between " + min + " and " + max + ", got " + n);
+        }
+        return n;
+    }
+
+    /** A finite number in (0, max]. */
+    double positive(String name, double dflt, double max) {
+        String v = values.get(name);
+        if (v == null) {
+            return dflt;
+        }
+        double d;
+        try {
+            d = Double.parseDouble(v.trim());
+        } catch (NumberFormatException e) {
+            throw new BadInputException("--" + name + ": expected a number, got \"" + v + "\"");
+        }
+        if (!(d > 0) || d > max || Double.isNaN(d)) {
+            throw new BadInputException("--" + name + ": must be above 0 and at most " + max + ", got " + v);
+        }
+        return d;
+    }
+
+    /** An output file path whose folder exists or can be made, and which is not a folder itself. */
+    Path outputFile(String name) {
+        String v = values.get(name);
+        if (v == null) {
+            return null;
+        }
+        if (v.isBlank()) {
+            throw new BadInputException("--" + name + ": empty file name");
+        }
+        Path p = Path.of(v);
+        if (Files.isDirectory(p)) {
+            throw new BadInputException("--" + name + ": " + v + " is a folder, expected a file");
+        }
+        return p;
+    }
+
+    /** Refuses positional words where a command takes none. */
+    void noPositional() {
+        if (!positional.isEmpty()) {
+            throw new BadInputException(command + ": unexpected argument \"" + positional.get(0)
+                    + "\" (see " + command + " --help)");
+        }
+    }
+}

@@ -1,0 +1,790 @@
+package qsoccer.match;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.SplittableRandom;
+
+import qsoccer.geom.Angles;
+import qsoccer.geom.Planar;
+import qsoccer.physics.Ball;
+import qsoccer.physics.BallParameters;
+import qsoccer.physics.BallPhysics;
+import qsoccer.physics.Pitch;
+
+/**
+ * The match world and its referee: 22 bodies and a ball stepped at a fixed time step, the clock
+ * and its two halves, kick-offs, goals, possession, ball control, tackles and the keepers' saves.
+ * It makes no decisions: behaviours steer players and ask for kicks and tackles; it resolves them
+ * by physics and by the players' skills, drawing luck from its own seeded stream.
+ */
+public final class Match {
+    /** The fixed time step in seconds. */
+    public static final double DT = 0.05;
+    /** Players per side. */
+    public static final int TEAM_SIZE = 11;
+    /** Players on the pitch. */
+    public static final int PLAYERS = 2 * TEAM_SIZE;
+
+    // Ball control. A ball above this height cannot be taken with feet or chest.
+    static final double CONTROL_HEIGHT = 1.0;
+    // How far in front of the body centre a controlled ball sits.
+    static final double CARRY_OFFSET = Player.BODY_RADIUS + 0.11 + 0.12;
+    // After a kick or a fumble the player cannot touch the ball again for this long.
+    static final double NO_TOUCH_AFTER_KICK = 0.3;
+    static final double NO_TOUCH_AFTER_FUMBLE = 0.5;
+    // Tackle reach (true distance from body centre to ball) for standing and sliding tackles.
+    public static final double TACKLE_REACH = 1.4;
+    public static final double SLIDE_REACH = 2.4;
+    static final double DOWN_AFTER_SLIDE = 1.2;
+    static final double NO_TOUCH_AFTER_FAILED_TACKLE = 0.6;
+
+    private final Player[] players = new Player[PLAYERS];
+    private final TeamSheet[] sheets = new TeamSheet[2];
+    private final Formation[] formations = new Formation[2];
+    private final int[] keepers = new int[2];
+    private final Ball ball = new Ball();
+    private final BallParameters ballParams;
+    private final BallPhysics physics;
+    private final Ball scratch = new Ball();
+    private final SplittableRandom rng;
+    private final List<MatchListener> listeners = new ArrayList<>();
+
+    private final double halfLength;
+    private long tick;
+    private int half = 1;
+    private boolean over;
+
+    private int controller = -1;
+    private Side lastControl;
+    private int lastToucher = -1;
+    private final int[] score = new int[2];
+    private final double[] possessionTime = new double[2];
+
+    // Bookkeeping for the statistics' rules (SPEC Command line, match).
+    private int pendingPasser = -1;
+    private int shooter = -1;
+    private int pendingTackler = -1;
+    private int pendingTackleAction;
+
+    // Ball position at the start of the current step, for swept pick-up tests.
+    private double prevBallX;
+    private double prevBallY;
+    private double prevBallZ;
+
+    /**
+     * @param home    the home team (attacks +x)
+     * @param away    the away team
+     * @param minutes simulated match length in minutes, split in two halves
+     * @param rng     the engine's own stream: control, tackles, saves
+     */
+    public Match(TeamSheet home, TeamSheet away, double minutes, SplittableRandom rng) {
+        if (!(minutes > 0)) {
+            throw new IllegalArgumentException("minutes must be positive");
+        }
+        this.halfLength = minutes * 60.0 / 2.0;
+        this.rng = rng;
+        this.ballParams = BallParameters.STANDARD;
+        this.physics = new BallPhysics(ballParams);
+        sheets[0] = home;
+        sheets[1] = away;
+        for (int s = 0; s < 2; s++) {
+            formations[s] = new Formation(sheets[s].players());
+            Side side = s == 0 ? Side.HOME : Side.AWAY;
+            for (int k = 0; k < TEAM_SIZE; k++) {
+                int i = s * TEAM_SIZE + k;
+                players[i] = new Player(i, side, k, sheets[s].players().get(k));
+                if (players[i].role == Role.GK) {
+                    keepers[s] = i;
+                }
+            }
+        }
+        kickOff(Side.HOME);
+    }
+
+    /** Adds a receiver of the event stream. */
+    public void addListener(MatchListener l) {
+        listeners.add(l);
+    }
+
+    // ---- Read access -------------------------------------------------------------------------
+
+    /** Player by index: 0-10 home, 11-21 away, each in sheet order. */
+    public Player player(int i) {
+        return players[i];
+    }
+
+    /** The ball (read it; only the match moves it). */
+    public Ball ball() {
+        return ball;
+    }
+
+    /** The ball's constants. */
+    public BallParameters ballParameters() {
+        return ballParams;
+    }
+
+    /** The physics helpers, for behaviours that plan kicks. */
+    public BallPhysics physics() {
+        return physics;
+    }
+
+    /** The formation of a side. */
+    public Formation formation(Side side) {
+        return formations[side.ordinal()];
+    }
+
+    /** The team sheet of a side. */
+    public TeamSheet sheet(Side side) {
+        return sheets[side.ordinal()];
+    }
+
+    /** Match time in seconds since the start, counting both halves. */
+    public double time() {
+        return tick * DT;
+    }
+
+    /** Number of steps taken. */
+    public long ticks() {
+        return tick;
+    }
+
+    /** Length of one half in seconds. */
+    public double halfLength() {
+        return halfLength;
+    }
+
+    /** 1 or 2. */
+    public int half() {
+        return half;
+    }
+
+    /** Whether the final whistle has gone. */
+    public boolean isOver() {
+        return over;
+    }
+
+    /** Index of the player who controls the ball now, or -1 when it is loose. */
+    public int controller() {
+        return controller;
+    }
+
+    /** The side that last controlled the ball (the referee's call), or null before the first touch after a kick-off. */
+    public Side lastControl() {
+        return lastControl;
+    }
+
+    /** Goals of a side. */
+    public int goals(Side side) {
+        return score[side.ordinal()];
+    }
+
+    /** Seconds of play in which the side was the last to control the ball. */
+    public double possessionSeconds(Side side) {
+        return possessionTime[side.ordinal()];
+    }
+
+    /** Index of a side's goalkeeper (everyone can tell him by his shirt). */
+    public int keeper(Side side) {
+        return keepers[side.ordinal()];
+    }
+
+    /** First index of a side's players. */
+    public static int first(Side side) {
+        return side == Side.HOME ? 0 : TEAM_SIZE;
+    }
+
+    // ---- Stepping ------------------------------------------------------------------------------
+
+    /** Advances the world by one time step. */
+    public void step() {
+        if (over) {
+            return;
+        }
+        double now = time();
+        for (Player p : players) {
+            movePlayer(p, now);
+        }
+        separatePlayers();
+        if (controller >= 0) {
+            carryBall(players[controller]);
+        } else {
+            prevBallX = ball.x;
+            prevBallY = ball.y;
+            prevBallZ = ball.z;
+            int flags = physics.step(ball, DT);
+            if ((flags & BallPhysics.GOAL_PLUS_X) != 0) {
+                goal(Side.HOME);
+                advanceClock();
+                return;
+            }
+            if ((flags & BallPhysics.GOAL_MINUS_X) != 0) {
+                goal(Side.AWAY);
+                advanceClock();
+                return;
+            }
+            resolvePickUp(now);
+        }
+        if (lastControl != null) {
+            possessionTime[lastControl.ordinal()] += DT;
+        }
+        advanceClock();
+    }
+
+    private void advanceClock() {
+        tick++;
+        double t = time();
+        if (half == 1 && t >= halfLength - 1e-9) {
+            emit(EventType.HALF_TIME, null, -1, -1, 0, true);
+            half = 2;
+            kickOff(Side.AWAY);
+        } else if (half == 2 && t >= 2 * halfLength - 1e-9) {
+            over = true;
+            emit(EventType.FULL_TIME, null, -1, -1, 0, true);
+        }
+    }
+
+    private void movePlayer(Player p, double now) {
+        double dt = DT;
+        if (now < p.downUntil) {
+            // On the ground after a slide: friction stops him quickly.
+            double s = p.speed();
+            double ns = Math.max(0, s - 12.0 * dt);
+            double f = s > 1e-9 ? ns / s : 0;
+            p.vx *= f;
+            p.vy *= f;
+        } else {
+            double dx = p.targetX - p.x;
+            double dy = p.targetY - p.y;
+            double dist = Math.sqrt(dx * dx + dy * dy);
+            double max = p.topSpeed;
+            if (controller == p.index) {
+                // Running with the ball costs speed; Dribble wins some of it back.
+                max *= 0.78 + 0.12 * p.skills.fraction(Skill.DRIBBLE);
+            }
+            double want = Math.min(p.targetSpeed, max);
+            // Arrive: slow down so as to stop at the target.
+            double brake = Math.sqrt(2.0 * p.acceleration * Math.max(0, dist - 0.05));
+            if (brake < want) {
+                want = brake;
+            }
+            double wvx = 0;
+            double wvy = 0;
+            if (dist > 0.05 && want > 0) {
+                wvx = dx / dist * want;
+                wvy = dy / dist * want;
+            }
+            // Running other than forward is slower: backwards at 55 % of full speed.
+            double ch = Math.cos(p.heading);
+            double sh = Math.sin(p.heading);
+            double wSpeed = Math.sqrt(wvx * wvx + wvy * wvy);
+            if (wSpeed > 1e-9) {
+                double c = (wvx * ch + wvy * sh) / wSpeed;
+                double limit = max * (0.55 + 0.45 * Math.max(0.0, c));
+                if (wSpeed > limit) {
+                    wvx *= limit / wSpeed;
+                    wvy *= limit / wSpeed;
+                }
+            }
+            double ddx = wvx - p.vx;
+            double ddy = wvy - p.vy;
+            double dv = Math.sqrt(ddx * ddx + ddy * ddy);
+            double maxDv = p.acceleration * 1.5 * dt;
+            if (dv > maxDv) {
+                ddx *= maxDv / dv;
+                ddy *= maxDv / dv;
+            }
+            p.vx += ddx;
+            p.vy += ddy;
+            double turn;
+            if (p.facePoint) {
+                turn = turnToward(p.faceX - p.x, p.faceY - p.y, ch, sh);
+            } else if (p.faceFixed) {
+                turn = Angles.diff(p.faceHeading, p.heading);
+            } else if (wSpeed > 0.3) {
+                turn = turnToward(wvx, wvy, ch, sh);
+            } else {
+                turn = 0;
+            }
+            double maxTurn = p.turnRate * dt;
+            if (turn > maxTurn) {
+                turn = maxTurn;
+            } else if (turn < -maxTurn) {
+                turn = -maxTurn;
+            }
+            p.heading = Angles.wrap(p.heading + turn);
+        }
+        p.x += p.vx * dt;
+        p.y += p.vy * dt;
+        // Players may step a little over the lines, never far: the field is closed.
+        double mx = Pitch.HALF_LENGTH + 1.0;
+        double my = Pitch.HALF_WIDTH + 1.0;
+        if (p.x > mx) { p.x = mx; p.vx = Math.min(0, p.vx); }
+        if (p.x < -mx) { p.x = -mx; p.vx = Math.max(0, p.vx); }
+        if (p.y > my) { p.y = my; p.vy = Math.min(0, p.vy); }
+        if (p.y < -my) { p.y = -my; p.vy = Math.max(0, p.vy); }
+    }
+
+    /**
+     * The signed angle from the heading (cos ch, sin sh) to the direction (dx, dy). Within about
+     * 11 degrees the sine stands in for the angle (0.7 % off at most, and the turn is rate-limited
+     * anyway), which spares the arc tangent on almost every step.
+     */
+    private static double turnToward(double dx, double dy, double ch, double sh) {
+        double along = dx * ch + dy * sh;
+        double across = ch * dy - sh * dx;
+        double len = Math.sqrt(dx * dx + dy * dy);
+        if (len < 1e-9) {
+            return 0;
+        }
+        if (along > 0 && Math.abs(across) < 0.2 * len) {
+            return across / len;
+        }
+        return Math.atan2(across, along);
+    }
+
+    /** Pushes overlapping bodies apart, the stronger player yielding less. */
+    private void separatePlayers() {
+        final double minD = 2 * Player.BODY_RADIUS;
+        final double minD2 = minD * minD;
+        for (int i = 0; i < PLAYERS; i++) {
+            Player a = players[i];
+            for (int j = i + 1; j < PLAYERS; j++) {
+                Player b = players[j];
+                double dx = b.x - a.x;
+                double dy = b.y - a.y;
+                double d2 = dx * dx + dy * dy;
+                if (d2 >= minD2) {
+                    continue;
+                }
+                double d = Math.sqrt(d2);
+                double nx;
+                double ny;
+                if (d < 1e-9) {
+                    // Exactly on top of each other: separate along the line between indices.
+                    nx = 1;
+                    ny = 0;
+                } else {
+                    nx = dx / d;
+                    ny = dy / d;
+                }
+                double overlap = minD - d;
+                double sa = 1.0 + a.skills.fraction(Skill.STRENGTH);
+                double sb = 1.0 + b.skills.fraction(Skill.STRENGTH);
+                double wa = sb / (sa + sb);
+                a.x -= nx * overlap * wa;
+                a.y -= ny * overlap * wa;
+                b.x += nx * overlap * (1 - wa);
+                b.y += ny * overlap * (1 - wa);
+                // Remove the closing part of their relative velocity.
+                double rv = (b.vx - a.vx) * nx + (b.vy - a.vy) * ny;
+                if (rv < 0) {
+                    a.vx += nx * rv * wa;
+                    a.vy += ny * rv * wa;
+                    b.vx -= nx * rv * (1 - wa);
+                    b.vy -= ny * rv * (1 - wa);
+                }
+            }
+        }
+    }
+
+    private void carryBall(Player p) {
+        ball.x = p.x + Math.cos(p.heading) * CARRY_OFFSET;
+        ball.y = p.y + Math.sin(p.heading) * CARRY_OFFSET;
+        ball.z = ballParams.radius();
+        ball.vx = p.vx;
+        ball.vy = p.vy;
+        ball.vz = 0;
+        ball.spin = 0;
+        // A carried ball stays on the pitch even when the carrier leans over a line.
+        double lx = Pitch.HALF_LENGTH - ballParams.radius();
+        double ly = Pitch.HALF_WIDTH - ballParams.radius();
+        ball.x = Math.max(-lx, Math.min(lx, ball.x));
+        ball.y = Math.max(-ly, Math.min(ly, ball.y));
+    }
+
+    /** The player who can take a loose ball this step, if any, and whether his touch holds. */
+    private void resolvePickUp(double now) {
+        int best = -1;
+        double bestT = 2;
+        double bestZ = 0;
+        for (Player p : players) {
+            if (now < p.downUntil || now < p.noTouchUntil) {
+                continue;
+            }
+            boolean keeperHands = isKeeperInOwnArea(p);
+            double reach = keeperHands ? keeperReach(p) : p.footReach;
+            double t = Planar.closestT(p.x, p.y, prevBallX, prevBallY, ball.x, ball.y);
+            double bx = prevBallX + t * (ball.x - prevBallX);
+            double by = prevBallY + t * (ball.y - prevBallY);
+            double bz = prevBallZ + t * (ball.z - prevBallZ);
+            double maxZ = keeperHands ? p.headReachHeight + 0.2 : CONTROL_HEIGHT;
+            if (bz > maxZ) {
+                continue;
+            }
+            if (Planar.dist2(p.x, p.y, bx, by) > reach * reach) {
+                continue;
+            }
+            if (t < bestT) {
+                bestT = t;
+                best = p.index;
+                bestZ = bz;
+            }
+        }
+        if (best < 0) {
+            return;
+        }
+        Player p = players[best];
+        best = settleContest(p);
+        p = players[best];
+        if (isKeeperInOwnArea(p) && shooter >= 0 && players[shooter].side != p.side) {
+            keeperMeetsShot(p);
+            return;
+        }
+        firstTouch(p, bestZ, now);
+    }
+
+    /** When an opponent is also within reach of the ball, the stronger challenge is likelier to win it. */
+    private int settleContest(Player p) {
+        Player rival = null;
+        double bestD2 = Double.MAX_VALUE;
+        for (Player q : players) {
+            if (q.side == p.side || time() < q.downUntil || time() < q.noTouchUntil) {
+                continue;
+            }
+            double d2 = Planar.dist2(q.x, q.y, ball.x, ball.y);
+            if (d2 <= q.footReach * q.footReach && d2 < bestD2) {
+                bestD2 = d2;
+                rival = q;
+            }
+        }
+        if (rival == null) {
+            return p.index;
+        }
+        double wp = duelStrength(p);
+        double wq = duelStrength(rival);
+        return rng.nextDouble() * (wp + wq) < wp ? p.index : rival.index;
+    }
+
+    private static double duelStrength(Player p) {
+        Skills s = p.skills;
+        return 0.6 + s.fraction(Skill.STRENGTH) + s.fraction(Skill.BALANCE) + s.fraction(Skill.AGGRESSIVE);
+    }
+
+    private void firstTouch(Player p, double height, double now) {
+        double rvx = ball.vx - p.vx;
+        double rvy = ball.vy - p.vy;
+        double rel = Math.sqrt(rvx * rvx + rvy * rvy + ball.vz * ball.vz);
+        double accept = p.skills.fraction(Skill.ACCEPT_BALL);
+        double technique = p.skills.fraction(Skill.TECHNIQUE);
+        // Accept Ball: a comfortable ball is taken almost always; a fast or bouncing one less often.
+        double comfort = 9.0 + 9.0 * accept;
+        double fail = 0.02 + 0.045 * Math.max(0, rel - comfort) + (height > 0.5 ? 0.12 * (1 - technique) : 0);
+        fail *= p.noiseScale;
+        if (rng.nextDouble() >= Math.min(0.85, fail)) {
+            takeControl(p);
+        } else {
+            fumble(p, now);
+        }
+    }
+
+    private void fumble(Player p, double now) {
+        // The ball squirms off the body: slower, in a new direction.
+        double speed = ball.speed() * (0.3 + 0.3 * rng.nextDouble()) + 1.0;
+        double dir = Math.atan2(ball.vy, ball.vx) + Math.PI + (rng.nextDouble() - 0.5) * Math.PI * 1.4;
+        ball.vx = Math.cos(dir) * speed;
+        ball.vy = Math.sin(dir) * speed;
+        ball.vz = Math.max(0, ball.vz) * 0.3;
+        ball.spin = 0;
+        p.noTouchUntil = now + NO_TOUCH_AFTER_FUMBLE;
+        lastToucher = p.index;
+        shooter = -1;
+    }
+
+    private void takeControl(Player p) {
+        controller = p.index;
+        lastToucher = p.index;
+        lastControl = p.side;
+        shooter = -1;
+        emit(EventType.CONTROL, p.side, p.index, -1, 0, true);
+        if (pendingPasser >= 0) {
+            Player passer = players[pendingPasser];
+            if (passer.side == p.side && passer.index != p.index) {
+                emit(EventType.PASS_COMPLETED, p.side, passer.index, p.index, passer.action, true);
+            }
+            pendingPasser = -1;
+        }
+        if (pendingTackler >= 0) {
+            Player t = players[pendingTackler];
+            emit(EventType.TACKLE, t.side, t.index, -1, pendingTackleAction, t.side == p.side);
+            pendingTackler = -1;
+        }
+        carryBall(p);
+    }
+
+    /** Whether p is a goalkeeper standing in his own penalty area, where he may use his hands. */
+    public boolean isKeeperInOwnArea(Player p) {
+        if (p.role != Role.GK) {
+            return false;
+        }
+        double ox = p.ownX();
+        return ox <= -Pitch.HALF_LENGTH + Pitch.PENALTY_DEPTH && Math.abs(p.y) <= Pitch.PENALTY_HALF_WIDTH;
+    }
+
+    /** How far a keeper can reach with a dive: Jumping and Balance stretch it from 1.4 m to 2.4 m. */
+    static double keeperReach(Player p) {
+        return 1.4 + 0.6 * p.skills.fraction(Skill.JUMPING) + 0.4 * p.skills.fraction(Skill.BALANCE);
+    }
+
+    private void keeperMeetsShot(Player k) {
+        Player s = players[shooter];
+        scratch.set(prevBallX, prevBallY, prevBallZ, ball.vx, ball.vy, ball.vz);
+        scratch.spin = ball.spin;
+        boolean onTarget = physics.wouldScore(scratch, s.side.attackSign(), 4.0, DT);
+        double accept = k.skills.fraction(Skill.ACCEPT_BALL);
+        double balance = k.skills.fraction(Skill.BALANCE);
+        double dist = Planar.dist(k.x, k.y, ball.x, ball.y);
+        double speed = ball.speed();
+        // Catching: sure hands (Accept Ball, Balance) against a fast shot at full stretch.
+        double pCatch = 0.75 + 0.2 * (accept + balance) / 2 - 0.025 * Math.max(0, speed - 12)
+                - 0.25 * Math.max(0, dist - 0.8);
+        pCatch = Math.max(0.05, Math.min(0.97, pCatch / k.noiseScale));
+        emit(EventType.SAVE, k.side, k.index, s.index, 0, onTarget);
+        shooter = -1;
+        if (rng.nextDouble() < pCatch) {
+            takeControl(k);
+            return;
+        }
+        // Parry: the ball comes off the hands away from goal, slower, often up.
+        double out = k.side.attackSign();
+        double sp = speed * (0.25 + 0.25 * rng.nextDouble());
+        double dir = (out > 0 ? 0 : Math.PI) + (rng.nextDouble() - 0.5) * Math.PI * 0.9;
+        ball.vx = Math.cos(dir) * sp;
+        ball.vy = Math.sin(dir) * sp;
+        ball.vz = Math.abs(ball.vz) * 0.3 + rng.nextDouble() * 3.0;
+        ball.spin = 0;
+        lastToucher = k.index;
+        k.noTouchUntil = time() + NO_TOUCH_AFTER_FUMBLE;
+    }
+
+    // ---- Requests from behaviours ---------------------------------------------------------------
+
+    /** Whether player i could kick the ball now: he controls it, or it is loose within his reach and height. */
+    public boolean canPlayBall(int i) {
+        Player p = players[i];
+        double now = time();
+        if (controller == i) {
+            return true;
+        }
+        if (controller >= 0 || now < p.downUntil || now < p.noTouchUntil) {
+            return false;
+        }
+        double reach = p.footReach + 0.25;
+        return Planar.dist2(p.x, p.y, ball.x, ball.y) <= reach * reach && ball.z <= p.headReachHeight;
+    }
+
+    /**
+     * Kicks (or heads) the ball with a velocity the behaviour computed, noise included.
+     *
+     * @param type {@link EventType#PASS}, {@link EventType#SHOT} or null for other touches
+     * @return false when the player cannot play the ball now
+     */
+    public boolean kick(int i, double vx, double vy, double vz, double spin, int actionId, EventType type) {
+        if (!canPlayBall(i)) {
+            return false;
+        }
+        Player p = players[i];
+        if (controller == i) {
+            // The ball leaves from in front of the feet.
+            carryBall(p);
+        }
+        controller = -1;
+        ball.vx = vx;
+        ball.vy = vy;
+        ball.vz = vz;
+        ball.spin = spin;
+        lastToucher = i;
+        lastControl = p.side;
+        p.noTouchUntil = time() + NO_TOUCH_AFTER_KICK;
+        pendingTackler = -1;
+        pendingPasser = type == EventType.PASS ? i : -1;
+        shooter = type == EventType.SHOT ? i : -1;
+        if (type != null) {
+            emit(type, p.side, i, -1, actionId, true);
+        }
+        return true;
+    }
+
+    /**
+     * A tackle on the ball carrier. Out of reach it misses (a slide leaves the tackler on the
+     * ground); within reach Tackle (or Sliding), Aggressive and Strength meet Dribble, Balance and
+     * Strength. A won standing tackle usually takes the ball; a slide knocks it loose.
+     *
+     * @return whether the tackle reached the carrier (the duel was fought)
+     */
+    public boolean tackle(int i, boolean sliding, int actionId) {
+        Player t = players[i];
+        double now = time();
+        if (now < t.downUntil || controller < 0 || players[controller].side == t.side) {
+            return false;
+        }
+        Player c = players[controller];
+        double reach = sliding ? SLIDE_REACH : TACKLE_REACH;
+        boolean inReach = Planar.dist2(t.x, t.y, ball.x, ball.y) <= reach * reach;
+        if (sliding) {
+            t.downUntil = now + DOWN_AFTER_SLIDE;
+        }
+        if (!inReach) {
+            return false;
+        }
+        Skills a = t.skills;
+        Skills d = c.skills;
+        double attack = ((sliding ? a.fraction(Skill.SLIDING) : a.fraction(Skill.TACKLE))
+                + a.fraction(Skill.AGGRESSIVE) + a.fraction(Skill.STRENGTH) + a.fraction(Skill.DEFENSIVE)) / 4;
+        double defend = (d.fraction(Skill.DRIBBLE) + d.fraction(Skill.BALANCE) + d.fraction(Skill.STRENGTH)) / 3;
+        double pWin = 0.45 + 0.6 * (attack - defend);
+        // An inconsistent tackler's odds are spread toward a coin toss.
+        pWin = 0.5 + (pWin - 0.5) / t.noiseScale;
+        pWin = Math.max(0.1, Math.min(0.9, pWin));
+        if (rng.nextDouble() >= pWin) {
+            t.noTouchUntil = now + NO_TOUCH_AFTER_FAILED_TACKLE;
+            emit(EventType.TACKLE, t.side, i, c.index, actionId, false);
+            return true;
+        }
+        if (!sliding && rng.nextDouble() < 0.7) {
+            controller = -1;
+            takeControlAfterTackle(t, actionId);
+            return true;
+        }
+        // The ball is knocked loose; whoever controls it next decides if the tackle was won.
+        controller = -1;
+        double dir = t.heading + (rng.nextDouble() - 0.5) * 1.6;
+        double sp = sliding ? 5 + 4 * rng.nextDouble() : 3 + 3 * rng.nextDouble();
+        ball.vx = Math.cos(dir) * sp;
+        ball.vy = Math.sin(dir) * sp;
+        ball.vz = 0;
+        lastToucher = i;
+        c.noTouchUntil = now + NO_TOUCH_AFTER_FUMBLE;
+        pendingTackler = i;
+        pendingTackleAction = actionId;
+        return true;
+    }
+
+    private void takeControlAfterTackle(Player t, int actionId) {
+        emit(EventType.TACKLE, t.side, t.index, -1, actionId, true);
+        pendingTackler = -1;
+        pendingPasser = -1;
+        controller = t.index;
+        lastToucher = t.index;
+        lastControl = t.side;
+        shooter = -1;
+        emit(EventType.CONTROL, t.side, t.index, -1, 0, true);
+        carryBall(t);
+    }
+
+    // ---- Restarts --------------------------------------------------------------------------------
+
+    private void goal(Side scorer) {
+        score[scorer.ordinal()]++;
+        boolean fromShot = shooter >= 0 && players[shooter].side == scorer;
+        emit(EventType.GOAL, scorer, lastToucher, fromShot ? shooter : -1, 0, fromShot);
+        kickOff(scorer.opponent());
+    }
+
+    /** Puts both teams in their halves and the ball on the centre spot, for {@code kicking} to start. */
+    private void kickOff(Side kicking) {
+        controller = -1;
+        lastControl = null;
+        lastToucher = -1;
+        pendingPasser = -1;
+        shooter = -1;
+        pendingTackler = -1;
+        ball.set(0, 0, ballParams.radius(), 0, 0, 0);
+        ball.spin = 0;
+        double now = time();
+        for (int s = 0; s < 2; s++) {
+            Side side = s == 0 ? Side.HOME : Side.AWAY;
+            Formation f = formations[s];
+            int sign = side.attackSign();
+            boolean kicks = side == kicking;
+            int kicker = kicks ? kickerSlot(s) : -1;
+            for (int k = 0; k < TEAM_SIZE; k++) {
+                Player p = players[s * TEAM_SIZE + k];
+                double ox = f.kickOffX(k);
+                double oy = f.baseY(k);
+                if (k == kicker) {
+                    ox = -0.6;
+                    oy = 0.0;
+                } else {
+                    // Everyone but the kicker starts outside the centre circle.
+                    double r = Math.sqrt(ox * ox + oy * oy);
+                    double minR = Pitch.CENTRE_CIRCLE_RADIUS + 0.5;
+                    if (r < minR) {
+                        ox = -Math.sqrt(Math.max(0, minR * minR - oy * oy));
+                    }
+                }
+                p.x = sign * ox;
+                p.y = sign * oy;
+                p.vx = 0;
+                p.vy = 0;
+                p.heading = side == Side.HOME ? 0.0 : Math.PI;
+                p.targetX = p.x;
+                p.targetY = p.y;
+                p.targetSpeed = 0;
+                p.faceFixed = false;
+                p.facePoint = false;
+                p.downUntil = 0;
+                p.noTouchUntil = 0;
+                p.action = 0;
+                p.actionPhase = 0;
+                p.actionTarget = -1;
+                p.nextDecision = now;
+            }
+        }
+        emit(EventType.KICK_OFF, kicking, first(kicking) + kickerSlot(kicking.ordinal()), -1, 0, true);
+    }
+
+    /** The kicker is the first attacker on the sheet, else the first midfielder, else the last player. */
+    private int kickerSlot(int s) {
+        List<PlayerSheet> ps = sheets[s].players();
+        for (Role r : new Role[] {Role.ATT, Role.MID, Role.DEF}) {
+            for (int k = 0; k < ps.size(); k++) {
+                if (ps.get(k).role() == r) {
+                    return k;
+                }
+            }
+        }
+        return ps.size() - 1;
+    }
+
+    private void emit(EventType type, Side side, int player, int other, int actionId, boolean success) {
+        if (listeners.isEmpty()) {
+            return;
+        }
+        MatchEvent e = new MatchEvent(time(), type, side, player, other, actionId, success);
+        for (MatchListener l : listeners) {
+            l.onEvent(e);
+        }
+    }
+
+    // ---- Test and tool support ------------------------------------------------------------------
+
+    /** Places the ball (loose) for constructed situations in tests and tools. */
+    public void placeBall(double x, double y, double z, double vx, double vy, double vz) {
+        controller = -1;
+        ball.set(x, y, z, vx, vy, vz);
+        ball.spin = 0;
+    }
+
+    /** Gives the ball to a player, for constructed situations in tests and tools. */
+    public void giveBall(int i) {
+        controller = i;
+        lastControl = players[i].side;
+        lastToucher = i;
+        carryBall(players[i]);
+    }
+
+    /** Sets the referee's call of who had the ball last, for constructed situations. */
+    public void setLastControl(Side side) {
+        lastControl = side;
+    }
+}

@@ -1,0 +1,241 @@
+package qsoccer.perception;
+
+import static qsoccer.perception.Inputs.*;
+
+import qsoccer.geom.Angles;
+import qsoccer.geom.Planar;
+import qsoccer.match.Match;
+import qsoccer.match.Player;
+import qsoccer.match.Side;
+import qsoccer.physics.Pitch;
+
+/**
+ * Encodes what a player perceives into the 35 binary inputs of thesis Table 4-4 (SPEC: The
+ * 35-input encoder). Zones are in the player's own frame; other objects are what his memory holds
+ * (younger than 3 s) or what his senses report now, never the truth. Team1 is his own team.
+ */
+public final class Encoder {
+    /** Input 4: the ball within this distance is "close". */
+    public static final double CLOSE_DISTANCE = 2.0;
+    /** Input 5: the ball within this distance is "around". */
+    public static final double AROUND_DISTANCE = 10.0;
+    /** Input 6: an opponent this near ... */
+    public static final double OBSTRUCTION_RANGE = 5.0;
+    /** ... and within this angle of the heading obstructs. */
+    public static final double OBSTRUCTION_HALF_ANGLE = Angles.rad(30);
+    private static final double COS_OBSTRUCTION = Math.cos(OBSTRUCTION_HALF_ANGLE);
+    /** Input 26: an opponent nearer than this to the passing lane blocks it. */
+    public static final double LANE_CLEARANCE = 2.0;
+    /** Input 27: the receiver must be at least this much nearer the opponent goal ... */
+    public static final double THROUGH_GAIN = 5.0;
+    /** ... with no opponent within this distance in front of him. */
+    public static final double THROUGH_SPACE = 8.0;
+    /** Input 28: the goal centre within this angle of the heading. */
+    public static final double SHOOT_HALF_ANGLE = Angles.rad(45);
+    private static final double COS_SHOOT = Math.cos(SHOOT_HALF_ANGLE);
+    /** Input 29: within this distance of the opponent goal centre. */
+    public static final double SHOOTING_RANGE = 30.0;
+
+    private Encoder() {}
+
+    /** The 35 inputs of player {@code self} at the match's current time, from his memory. */
+    public static long encode(Match m, int self, Memory mem) {
+        double now = m.time();
+        Player me = m.player(self);
+        Side side = me.side;
+        int sign = side.attackSign();
+        double ox = sign * me.x;
+        double oy = sign * me.y;
+        long b = 0;
+
+        // 1, 2: the referee's call, known to all: which side last controlled the ball.
+        Side last = m.lastControl();
+        if (last == side) {
+            b = set(b, TEAM_HAS_BALL);
+        } else if (last != null) {
+            b = set(b, OPPONENTS_HAVE_BALL);
+        }
+        // 3: he controls the ball now.
+        boolean hasBall = m.controller() == self;
+        if (hasBall) {
+            b = set(b, I_HAVE_BALL);
+        }
+        // 4, 5: distance to the known ball.
+        boolean ballKnown = hasBall || mem.known(Memory.BALL, now);
+        double bwx = mem.x(Memory.BALL);
+        double bwy = mem.y(Memory.BALL);
+        if (hasBall) {
+            bwx = m.ball().x;
+            bwy = m.ball().y;
+        }
+        double ballDist = Planar.dist(me.x, me.y, bwx, bwy);
+        if (ballKnown && ballDist <= CLOSE_DISTANCE) {
+            b = set(b, CLOSE_TO_BALL);
+        }
+        if (ballKnown && ballDist <= AROUND_DISTANCE) {
+            b = set(b, BALL_AROUND);
+        }
+        // 6: a known opponent within 5 m and within 30 degrees of the heading.
+        int oppFirst = Match.first(side.opponent());
+        double hx = Math.cos(me.heading);
+        double hy = Math.sin(me.heading);
+        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
+            if (!mem.known(j, now)) {
+                continue;
+            }
+            double dx = mem.x(j) - me.x;
+            double dy = mem.y(j) - me.y;
+            double d2 = dx * dx + dy * dy;
+            // Within 30 degrees of the heading: the offset's share along the heading is at least cos 30.
+            if (d2 <= OBSTRUCTION_RANGE * OBSTRUCTION_RANGE
+                    && dx * hx + dy * hy >= Math.sqrt(d2) * COS_OBSTRUCTION) {
+                b = set(b, OBSTRUCTION);
+                break;
+            }
+        }
+        // 7-9: the ball is seen now in the left / centre / right sector.
+        byte ballSensor = mem.sensor(Memory.BALL);
+        if (ballSensor == Memory.LEFT) {
+            b = set(b, BALL_IN_SENSOR_1);
+        } else if (ballSensor == Memory.CENTRE) {
+            b = set(b, BALL_IN_SENSOR_2);
+        } else if (ballSensor == Memory.RIGHT) {
+            b = set(b, BALL_IN_SENSOR_3);
+        }
+        // 10-12: an opponent is seen now in that sector.
+        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
+            byte s = mem.sensor(j);
+            if (s == Memory.LEFT) {
+                b = set(b, OPPONENT_IN_SENSOR_1);
+            } else if (s == Memory.CENTRE) {
+                b = set(b, OPPONENT_IN_SENSOR_2);
+            } else if (s == Memory.RIGHT) {
+                b = set(b, OPPONENT_IN_SENSOR_3);
+            }
+        }
+        // 13-19: field areas by his own position, in his own frame.
+        if (Zones.inOwnPenaltyArea(ox, oy)) {
+            b = set(b, IN_OWN_PENALTY_AREA);
+        }
+        if (Zones.inOpponentPenaltyArea(ox, oy)) {
+            b = set(b, IN_OPPONENT_PENALTY_AREA);
+        }
+        if (Zones.inOwnLongShotArea(ox, oy)) {
+            b = set(b, IN_OWN_LONG_SHOT_AREA);
+        }
+        if (Zones.inOpponentLongShotArea(ox, oy)) {
+            b = set(b, IN_OPPONENT_LONG_SHOT_AREA);
+        }
+        if (Zones.inWing(oy)) {
+            b = set(b, IN_WING);
+        }
+        if (Zones.inCenteringArea(ox, oy)) {
+            b = set(b, IN_CENTERING_AREA);
+        }
+        if (Zones.inCentre(oy)) {
+            b = set(b, IN_CENTRE_AREA);
+        }
+        // 20-22: exactly one third holds him.
+        b = set(b, IN_DEFENSIVE_THIRD + Zones.third(ox));
+        // 23-25: the third of the known ball; none when the ball is not known.
+        if (ballKnown) {
+            b = set(b, BALL_IN_DEFENSIVE_THIRD + Zones.third(sign * bwx));
+        }
+        // 26, 27: a known teammate with a free lane; a through pass if he is well ahead in space.
+        int mateFirst = Match.first(side);
+        boolean canPass = false;
+        boolean through = false;
+        double myGoalDist = Planar.dist(ox, oy, Pitch.HALF_LENGTH, 0);
+        for (int t = mateFirst; t < mateFirst + Match.TEAM_SIZE && !through; t++) {
+            if (t == self || !mem.known(t, now)) {
+                continue;
+            }
+            double tx = mem.x(t);
+            double ty = mem.y(t);
+            if (!laneFree(me.x, me.y, tx, ty, oppFirst, mem, now)) {
+                continue;
+            }
+            canPass = true;
+            double tox = sign * tx;
+            double toy = sign * ty;
+            if (Planar.dist(tox, toy, Pitch.HALF_LENGTH, 0) <= myGoalDist - THROUGH_GAIN
+                    && spaceInFront(tox, toy, sign, oppFirst, mem, now)) {
+                through = true;
+            }
+        }
+        if (canPass) {
+            b = set(b, CAN_PASS);
+        }
+        if (through) {
+            b = set(b, CAN_THROUGH_PASS);
+        }
+        // 28: with the ball, facing the opponent goal centre within 45 degrees.
+        double goalX = sign * Pitch.HALF_LENGTH;
+        if (hasBall) {
+            double gx = goalX - me.x;
+            double gy = -me.y;
+            if (gx * hx + gy * hy >= Math.sqrt(gx * gx + gy * gy) * COS_SHOOT) {
+                b = set(b, CAN_SHOOT);
+            }
+        }
+        // 29: within 30 m of the opponent goal centre.
+        if (myGoalDist <= SHOOTING_RANGE) {
+            b = set(b, IN_SHOOTING_RANGE);
+        }
+        // 30: no known outfield opponent inside the triangle ball - near post - far post.
+        double sx = ballKnown ? bwx : me.x;
+        double sy = ballKnown ? bwy : me.y;
+        boolean clear = true;
+        int oppKeeper = m.keeper(side.opponent());
+        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
+            if (j == oppKeeper || !mem.known(j, now)) {
+                continue;
+            }
+            if (Planar.inTriangle(mem.x(j), mem.y(j), sx, sy, goalX, Pitch.GOAL_HALF_WIDTH,
+                    goalX, -Pitch.GOAL_HALF_WIDTH)) {
+                clear = false;
+                break;
+            }
+        }
+        if (clear) {
+            b = set(b, CLEAR_FOR_SHOOT);
+        }
+        // 31: a teammate known to be in the attacking third.
+        for (int t = mateFirst; t < mateFirst + Match.TEAM_SIZE; t++) {
+            if (t != self && mem.known(t, now) && sign * mem.x(t) > Zones.THIRD) {
+                b = set(b, TEAMMATE_IN_OPPONENT_AREA);
+                break;
+            }
+        }
+        // 32-35: his role.
+        b = set(b, I_AM_GOALKEEPER + me.role.ordinal());
+        return b;
+    }
+
+    /** No known opponent within {@link #LANE_CLEARANCE} of the segment from (ax, ay) to (bx, by). */
+    static boolean laneFree(double ax, double ay, double bx, double by, int oppFirst, Memory mem, double now) {
+        double c2 = LANE_CLEARANCE * LANE_CLEARANCE;
+        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
+            if (mem.known(j, now) && Planar.segmentDist2(mem.x(j), mem.y(j), ax, ay, bx, by) < c2) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** No known opponent within {@link #THROUGH_SPACE} of the receiver and nearer the goal than him. */
+    static boolean spaceInFront(double tox, double toy, int sign, int oppFirst, Memory mem, double now) {
+        double s2 = THROUGH_SPACE * THROUGH_SPACE;
+        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
+            if (!mem.known(j, now)) {
+                continue;
+            }
+            double jx = sign * mem.x(j);
+            double jy = sign * mem.y(j);
+            if (jx > tox && Planar.dist2(jx, jy, tox, toy) < s2) {
+                return false;
+            }
+        }
+        return true;
+    }
+}

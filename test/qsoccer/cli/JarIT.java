@@ -1,0 +1,83 @@
+package qsoccer.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.TimeUnit;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import qsoccer.action.Action;
+import qsoccer.perception.Inputs;
+
+/** End to end: the packaged jar, run with java -jar alone from another folder, as a user runs it. */
+class JarIT {
+    @TempDir
+    Path tmp;
+
+    record Result(int code, String out, String err) {}
+
+    Result jar(String... args) throws IOException, InterruptedException {
+        Path jar = Path.of("target/qsoccer.jar").toAbsolutePath();
+        List<String> cmd = new ArrayList<>();
+        cmd.add(Path.of(System.getProperty("java.home"), "bin", "java").toString());
+        cmd.add("-jar");
+        cmd.add(jar.toString());
+        cmd.addAll(List.of(args));
+        Path out = tmp.resolve("stdout.txt");
+        Path err = tmp.resolve("stderr.txt");
+        Process p = new ProcessBuilder(cmd).directory(tmp.toFile())
+                .redirectOutput(out.toFile()).redirectError(err.toFile()).start();
+        assertTrue(p.waitFor(120, TimeUnit.SECONDS), "timed out");
+        return new Result(p.exitValue(), Files.readString(out), Files.readString(err));
+    }
+
+    @Test
+    void tenMinuteRandomMatchWithTrace() throws Exception {
+        Result r = jar("match", "--home", "random", "--away", "random", "--seed", "1", "--minutes", "10",
+                "--trace", "t.csv");
+        assertEquals(0, r.code, r.err);
+        List<String> lines = r.out.lines().toList();
+        assertTrue(lines.stream().anyMatch(l -> l.startsWith("stat goals ")), r.out);
+        assertTrue(lines.get(lines.size() - 1).matches("home \\d+ - \\d+ away"), r.out);
+        List<String> rows = Files.readAllLines(tmp.resolve("t.csv"), StandardCharsets.UTF_8);
+        assertEquals("time_s,team,number,role,inputs,action,policy", rows.get(0));
+        assertTrue(rows.size() > 20_000, "rows " + rows.size());
+        for (String row : rows.subList(1, rows.size())) {
+            String[] f = row.split(",");
+            long bits = Inputs.parse(f[4]);
+            int roleBit = switch (f[3]) {
+                case "GK" -> 32;
+                case "DEF" -> 33;
+                case "MID" -> 34;
+                default -> 35;
+            };
+            for (int n = 32; n <= 35; n++) {
+                assertEquals(n == roleBit, Inputs.get(bits, n), row);
+            }
+            assertTrue(Action.of(Integer.parseInt(f[5])).legal(Inputs.get(bits, Inputs.I_HAVE_BALL)), row);
+        }
+    }
+
+    @Test
+    void userErrorIsOneLineAndExitTwo() throws Exception {
+        Result r = jar("match", "--minutes", "ten");
+        assertEquals(2, r.code);
+        assertEquals(1, r.err.strip().lines().count(), r.err);
+        assertTrue(r.err.contains("--minutes"), r.err);
+    }
+
+    @Test
+    void helpListsCommands() throws Exception {
+        Result r = jar("--help");
+        assertEquals(0, r.code);
+        assertTrue(r.out.contains("match"), r.out);
+    }
+}

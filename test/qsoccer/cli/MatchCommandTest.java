@@ -1,0 +1,115 @@
+package qsoccer.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** The match command: its output lines, and one clear line with exit code 2 for every user error. */
+class MatchCommandTest {
+    @TempDir
+    Path tmp;
+
+    @Test
+    void printsStatLinesThenScore() {
+        CliRunner r = CliRunner.run("match", "--home", "random", "--away", "random", "--seed", "1", "--minutes", "1");
+        assertEquals(0, r.code, r.err);
+        List<String> lines = r.out.lines().toList();
+        for (String stat : new String[] {"goals", "shots", "shots_on_target", "passes_attempted",
+            "passes_completed", "possession_pct", "tackles_won"}) {
+            assertTrue(lines.stream().anyMatch(l -> l.matches("stat " + stat + " [0-9.]+ [0-9.]+")), stat + "\n" + r.out);
+        }
+        String last = lines.get(lines.size() - 1);
+        assertTrue(last.matches("home \\d+ - \\d+ away"), last);
+        // The score line agrees with the goals stat.
+        String goals = lines.stream().filter(l -> l.startsWith("stat goals ")).findFirst().orElseThrow();
+        String[] g = goals.split(" ");
+        assertEquals("home " + g[2] + " - " + g[3] + " away", last);
+    }
+
+    @Test
+    void sameSeedSameOutput() {
+        CliRunner a = CliRunner.run("match", "--seed", "4", "--minutes", "1");
+        CliRunner b = CliRunner.run("match", "--seed", "4", "--minutes", "1");
+        assertEquals(a.out, b.out);
+    }
+
+    @Test
+    void traceFileIsWritten() throws IOException {
+        Path t = tmp.resolve("t.csv");
+        CliRunner r = CliRunner.run("match", "--home", "random", "--away", "random", "--minutes", "0.5",
+                "--trace", t.toString());
+        assertEquals(0, r.code, r.err);
+        List<String> rows = Files.readAllLines(t, StandardCharsets.UTF_8);
+        assertEquals("time_s,team,number,role,inputs,action,policy", rows.get(0));
+        assertTrue(rows.size() > 100);
+        assertTrue(rows.get(1).matches("0\\.00,(home|away),\\d+,(GK|DEF|MID|ATT),[01]{35},\\d+,(rule|random)"), rows.get(1));
+    }
+
+    @Test
+    void unknownOptionAndBadValues() {
+        expectUserError(CliRunner.run("match", "--bogus", "1"), "--bogus");
+        expectUserError(CliRunner.run("match", "--seed", "abc"), "--seed");
+        expectUserError(CliRunner.run("match", "--minutes", "-3"), "--minutes");
+        expectUserError(CliRunner.run("match", "--minutes", "0"), "--minutes");
+        expectUserError(CliRunner.run("match", "--minutes"), "--minutes");
+        expectUserError(CliRunner.run("match", "--home", "nonsense"), "--home");
+        expectUserError(CliRunner.run("match", "stray"), "stray");
+        expectUserError(CliRunner.run("nosuchcommand"), "nosuchcommand");
+        expectUserError(CliRunner.run("match", "--trace", tmp.toString()), "--trace");
+    }
+
+    @Test
+    void badTeamSheetsNameFileLineAndColumn() throws IOException {
+        List<String> good = Files.readAllLines(Path.of("data/teams/home.csv"), StandardCharsets.UTF_8);
+        // Skill 0 and 21 on the GK row (file line 2), first skill column (4).
+        for (String bad : new String[] {"0", "21"}) {
+            List<String> rows = new java.util.ArrayList<>(good);
+            String[] f = rows.get(1).split(",");
+            f[3] = bad;
+            rows.set(1, String.join(",", f));
+            Path p = write("skill" + bad + ".csv", rows);
+            CliRunner r = CliRunner.run("match", "--home-sheet", p.toString(), "--minutes", "1");
+            expectUserError(r, p.toString());
+            assertTrue(r.err.contains(":2:") && r.err.contains("column 4"), r.err);
+        }
+        // A missing column on line 3.
+        List<String> rows = new java.util.ArrayList<>(good);
+        rows.set(2, rows.get(2).substring(0, rows.get(2).lastIndexOf(',')));
+        Path p = write("missing.csv", rows);
+        CliRunner r = CliRunner.run("match", "--away-sheet", p.toString(), "--minutes", "1");
+        expectUserError(r, p.toString());
+        assertTrue(r.err.contains(":3:"), r.err);
+        // Two keepers.
+        rows = new java.util.ArrayList<>(good);
+        rows.set(2, rows.get(2).replace(",DEF,", ",GK,"));
+        p = write("keepers.csv", rows);
+        r = CliRunner.run("match", "--home-sheet", p.toString(), "--minutes", "1");
+        expectUserError(r, p.toString());
+        assertTrue(r.err.contains("goalkeeper"), r.err);
+        // No such file.
+        r = CliRunner.run("match", "--home-sheet", tmp.resolve("nope.csv").toString());
+        expectUserError(r, "nope.csv");
+    }
+
+    private Path write(String name, List<String> rows) throws IOException {
+        Path p = tmp.resolve(name);
+        Files.write(p, rows, StandardCharsets.UTF_8);
+        return p;
+    }
+
+    static void expectUserError(CliRunner r, String mention) {
+        assertEquals(2, r.code, "exit code; stderr: " + r.err);
+        assertTrue(r.oneErrorLine(), "one line on stderr: [" + r.err + "]");
+        assertTrue(r.err.contains(mention), "stderr names " + mention + ": " + r.err);
+        assertFalse(r.err.contains("Exception") || r.err.contains("\tat "), "no stack trace: " + r.err);
+    }
+}
