@@ -29,6 +29,7 @@ public final class Simulation {
     private final ActionExecutor executor;
     private final MatchSeeds seeds;
     private final List<DecisionListener> decisionListeners = new ArrayList<>();
+    private final List<TickListener> tickListeners = new ArrayList<>();
     private long decisionCount;
 
     /**
@@ -87,6 +88,11 @@ public final class Simulation {
         decisionListeners.add(l);
     }
 
+    /** Adds a receiver called after every step. */
+    public void addTickListener(TickListener l) {
+        tickListeners.add(l);
+    }
+
     /** Plays the match to the final whistle. */
     public void run() {
         while (!match.isOver()) {
@@ -110,6 +116,9 @@ public final class Simulation {
             executor.tick(match.player(i));
         }
         match.step();
+        for (int i = 0; i < tickListeners.size(); i++) {
+            tickListeners.get(i).afterTick(this);
+        }
     }
 
     private void decide(Player p, boolean has, double now) {
