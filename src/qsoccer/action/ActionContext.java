@@ -23,6 +23,8 @@ public final class ActionContext {
     static final double BALL_EXTRAPOLATION_LIMIT = 1.5;
     /** The fastest any kick leaves the foot, for the strongest shooter. */
     static final double MAX_KICK_SPEED = 34.0;
+    /** A known opponent this near puts a kicker under pressure. */
+    static final double PRESSURE_DISTANCE = 2.5;
 
     final Match match;
     final Memory[] memories;
@@ -206,7 +208,9 @@ public final class ActionContext {
         double acc = p.skills.fraction(accuracy);
         double pow = p.skills.fraction(power);
         double off = Math.abs(Angles.diff(bearing, p.heading));
-        double awkward = 1.0 + off / Math.PI * 1.5;
+        // Kicking across the body, on the run, or with an opponent at one's back is harder.
+        double awkward = (1.0 + off / Math.PI * 1.5) * (1.0 + 0.5 * p.speed() / p.topSpeed)
+                * (opponentGap(p, p.x, p.y) < PRESSURE_DISTANCE ? 1.5 : 1.0);
         double dirSigma = Angles.rad(0.6 + 6.4 * (1 - acc)) * p.noiseScale * awkward;
         double powSigma = (0.03 + 0.10 * (1 - pow)) * p.noiseScale;
         double dir = bearing + gauss() * dirSigma;
@@ -215,8 +219,9 @@ public final class ActionContext {
         double cap = maxKickSpeed(p);
         sp = Math.max(0.5, Math.min(cap, sp));
         double h = sp * Math.cos(el);
+        int receiver = type == EventType.PASS ? p.actionTarget : -1;
         return match.kick(p.index, h * Math.cos(dir), h * Math.sin(dir), sp * Math.sin(el), spin,
-                action.id(), type);
+                action.id(), type, receiver);
     }
 
     /** The hardest p can kick: Shoot Power lifts it from 22 m/s to 34 m/s. */

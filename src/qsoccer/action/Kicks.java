@@ -194,6 +194,7 @@ final class Kicks {
 
     /** Aims at teammate t's remembered position moved {@code lead} metres toward the opponent goal. */
     static void aimAtMate(ActionContext c, Player p, int t, double lead) {
+        p.actionTarget = t;
         if (t < 0) {
             // Nobody known: play it forward into the middle.
             p.actionX = ActionContext.clampX(p.x + p.side.attackSign() * 20);
@@ -306,6 +307,7 @@ final class Kicks {
                     }
                 }
             }
+            p.actionTarget = best;
             if (best >= 0) {
                 p.actionX = m.x(best);
                 p.actionY = m.y(best);

@@ -11,8 +11,19 @@ import qsoccer.physics.Pitch;
 final class Moves {
     private Moves() {}
 
-    /** Speed share for repositioning runs that need no sprint. */
-    static final double JOG = 0.7;
+    /**
+     * Taking up a position needs no sprint: the share of top speed grows with the distance to
+     * go, from a 30 % jog nearby to 85 % when 14 m or more out of position.
+     */
+    static double positioningShare(Player p, double x, double y) {
+        double d = Planar.dist(p.x, p.y, x, y);
+        return Math.min(0.85, 0.3 + d / 25.0);
+    }
+
+    /** Takes up a position at the speed it deserves; returns arrival. */
+    static boolean position(ActionContext c, Player p, double x, double y) {
+        return runTo(c, p, x, y, positioningShare(p, x, y));
+    }
 
     /** Runs to (x, y) at a share of top speed; on arrival turns to the ball. Returns arrival. */
     static boolean runTo(ActionContext c, Player p, double x, double y, double share) {
@@ -101,8 +112,18 @@ final class Moves {
         return false;
     };
 
-    /** 3: return to the formation position. */
-    static final Behaviour ZONE_DEFENSE = (c, p) -> runTo(c, p, c.homeX(p), c.homeY(p), JOG);
+    /**
+     * 3: return to the formation position; a defender never takes it up beyond the deepest
+     * opponent he knows of, since without offside a forward would be left free behind him.
+     */
+    static final Behaviour ZONE_DEFENSE = (c, p) -> {
+        double hx = c.homeX(p);
+        if (p.role == Role.DEF) {
+            int s = p.side.attackSign();
+            hx = s * Math.min(s * hx, deepestKnownOpponent(c, p) - 2.0);
+        }
+        return position(c, p, hx, c.homeY(p));
+    };
 
     /** 4: pick the known opponent nearest one's zone, then keep 2 m goal-side of him. */
     static final Behaviour MAN_TO_MAN = new Behaviour() {
@@ -123,7 +144,7 @@ final class Moves {
             double dx = gx - ox;
             double dy = -oy;
             double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
-            runTo(c, p, ox + dx / d * 2.0, oy + dy / d * 2.0, 0.9);
+            position(c, p, ox + dx / d * 2.0, oy + dy / d * 2.0);
             return false;
         }
     };
@@ -152,38 +173,74 @@ final class Moves {
         }
     };
 
-    /** 6: press the ball carrier: run at him and stop 1 m short, facing him; a loose ball he runs onto. */
+    /**
+     * 6: press the ball carrier: run at him and stop 1 m short, facing him; a loose ball he runs
+     * onto. Only the player nearest the ball presses; one who knows a teammate nearer covers.
+     */
     static final Behaviour DEFENSE_1 = (c, p) -> {
-        double bx = c.ballX(p);
-        double by = c.ballY(p);
+        if (!firstToBall(c, p)) {
+            // A teammate is nearer: he presses, this player covers behind him.
+            return Moves.DEFENSE_3.tick(c, p);
+        }
         if (c.match().controller() < 0) {
             return chase(c, p);
         }
+        // Close the carrier down where he is going, on his goal side.
+        Memory m = c.memory(p.index);
+        double bx = c.ballX(p);
+        double by = c.ballY(p);
         double d = Planar.dist(p.x, p.y, bx, by);
+        double lead = Math.min(1.5, d / p.topSpeed);
+        double px = bx + m.ballVx() * lead;
+        double py = by + m.ballVy() * lead;
+        double gx = ActionContext.ownGoalX(p) - px;
+        double gy = -py;
+        double g = Math.max(1e-6, Math.sqrt(gx * gx + gy * gy));
+        double tx = px + gx / g * 1.0;
+        double ty = py + gy / g * 1.0;
         if (d < 1.2) {
             faceBall(c, p);
             return false;
         }
-        double k = (d - 1.0) / d;
-        p.runTo(p.x + (bx - p.x) * k, p.y + (by - p.y) * k, p.topSpeed);
+        p.runTo(ActionContext.clampX(tx), ActionContext.clampY(ty), p.topSpeed);
         return false;
     };
 
-    /** 7: hold the line: on the ball-to-goal line at the depth of one's formation line. */
+    /**
+     * 7: hold the line: on the ball-to-goal line at the depth of one's formation line, dropping
+     * to stay goal-side of the deepest opponent he knows of (there is no offside to stop a
+     * forward from waiting behind the line).
+     */
     static final Behaviour DEFENSE_2 = (c, p) -> {
         int s = p.side.attackSign();
         double bx = s * c.ballX(p);
         double by = s * c.ballY(p);
         double lineX = Math.min(s * c.homeX(p), bx - 3.0);
+        lineX = Math.min(lineX, deepestKnownOpponent(c, p) - 1.5);
         lineX = Math.max(lineX, -Pitch.HALF_LENGTH + 3.0);
         // Point at x' = lineX on the segment from the ball to the own goal centre, nudged to one's own side.
         double gx = -Pitch.HALF_LENGTH;
         double t = (bx - lineX) / Math.max(1e-6, bx - gx);
         double y = by + (0 - by) * Math.max(0, Math.min(1, t));
         y = 0.6 * y + 0.4 * s * c.homeY(p);
-        runTo(c, p, s * lineX, s * y, 0.9);
+        position(c, p, s * lineX, s * y);
         return false;
     };
+
+    /** The own-frame x' of the known outfield opponent nearest p's own goal line (+55 if none). */
+    static double deepestKnownOpponent(ActionContext c, Player p) {
+        Memory m = c.memory(p.index);
+        int s = p.side.attackSign();
+        int first = ActionContext.oppFirst(p);
+        int keeper = c.match().keeper(p.side.opponent());
+        double deepest = Pitch.HALF_LENGTH;
+        for (int j = first; j < first + qsoccer.match.Match.TEAM_SIZE; j++) {
+            if (j != keeper && m.known(j, c.now())) {
+                deepest = Math.min(deepest, s * m.x(j));
+            }
+        }
+        return deepest;
+    }
 
     /** 8: cover 7 m behind the teammate nearest the ball, toward the own goal. */
     static final Behaviour DEFENSE_3 = (c, p) -> {
@@ -205,7 +262,7 @@ final class Moves {
         double dy = -py;
         double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
         double k = Math.min(7.0, d * 0.6) / d;
-        runTo(c, p, px + dx * k, py + dy * k, 0.9);
+        position(c, p, px + dx * k, py + dy * k);
         return false;
     };
 
@@ -296,7 +353,7 @@ final class Moves {
             if (c.hasBall(p)) {
                 return dribbleTo(c, p, p.actionX, p.actionY, 1.0);
             }
-            return runTo(c, p, p.actionX, p.actionY, 0.9);
+            return position(c, p, p.actionX, p.actionY);
         }
     };
 
@@ -307,7 +364,7 @@ final class Moves {
         if (c.hasBall(p)) {
             return dribbleTo(c, p, tx, ty, 1.0);
         }
-        return runTo(c, p, tx, ty, 1.0);
+        return runTo(c, p, tx, ty, 0.85);
     };
 
     /** 12: wide on one's wing, 15 m further up. */
@@ -332,7 +389,7 @@ final class Moves {
         double bx = s * c.ballX(p);
         double by = s * c.ballY(p);
         double side = p.ownY() >= by ? 1 : -1;
-        return runTo(c, p, s * (bx - 8.0), s * (by + side * 6.0), 0.9);
+        return position(c, p, s * (bx - 8.0), s * (by + side * 6.0));
     };
 
     /** 14: run with the ball at the opponent goal. */

@@ -37,6 +37,8 @@ public final class Match {
     public static final double SLIDE_REACH = 2.4;
     static final double DOWN_AFTER_SLIDE = 1.2;
     static final double NO_TOUCH_AFTER_FAILED_TACKLE = 0.6;
+    // Teammates of a pass's receiver leave it alone while it moves faster than this.
+    static final double LET_RUN_SPEED = 4.0;
 
     private final Player[] players = new Player[PLAYERS];
     private final TeamSheet[] sheets = new TeamSheet[2];
@@ -63,6 +65,12 @@ public final class Match {
     // Bookkeeping for the statistics' rules (SPEC Command line, match).
     private int pendingPasser = -1;
     private int shooter = -1;
+    private double shotTime;
+    // The pass in flight: its intended receiver and where the ball will land or stop.
+    private int passReceiver = -1;
+    private double passEndX;
+    private double passEndY;
+    private final Ball landed = new Ball();
     private int pendingTackler = -1;
     private int pendingTackleAction;
 
@@ -201,6 +209,12 @@ public final class Match {
             return;
         }
         double now = time();
+        if (shooter >= 0) {
+            keeperReflex(now);
+        }
+        if (passReceiver >= 0) {
+            receiverReflex();
+        }
         for (Player p : players) {
             movePlayer(p, now);
         }
@@ -259,7 +273,7 @@ public final class Match {
             double max = p.topSpeed;
             if (controller == p.index) {
                 // Running with the ball costs speed; Dribble wins some of it back.
-                max *= 0.78 + 0.12 * p.skills.fraction(Skill.DRIBBLE);
+                max *= 0.65 + 0.15 * p.skills.fraction(Skill.DRIBBLE);
             }
             double want = Math.min(p.targetSpeed, max);
             // Arrive: slow down so as to stop at the target.
@@ -411,8 +425,13 @@ public final class Match {
             if (now < p.downUntil || now < p.noTouchUntil) {
                 continue;
             }
+            if (passReceiver >= 0 && p.index != passReceiver && p.side == players[passReceiver].side
+                    && ball.speed() > LET_RUN_SPEED) {
+                // A pass meant for a teammate: let it run.
+                continue;
+            }
             boolean keeperHands = isKeeperInOwnArea(p);
-            double reach = keeperHands ? keeperReach(p) : p.footReach;
+            double reach = keeperHands ? keeperReach(p) : interceptReach(p);
             double t = Planar.closestT(p.x, p.y, prevBallX, prevBallY, ball.x, ball.y);
             double bx = prevBallX + t * (ball.x - prevBallX);
             double by = prevBallY + t * (ball.y - prevBallY);
@@ -441,6 +460,17 @@ public final class Match {
             return;
         }
         firstTouch(p, bestZ, now);
+    }
+
+    /**
+     * How far from his body a player can stop a loose ball at his feet: his full reach for a
+     * slow ball, shrinking for a fast one that gives him no time to step across (half at 18 m/s).
+     */
+    private double interceptReach(Player p) {
+        double rvx = ball.vx - p.vx;
+        double rvy = ball.vy - p.vy;
+        double rel = Math.sqrt(rvx * rvx + rvy * rvy);
+        return p.footReach / (1.0 + Math.max(0.0, rel - 6.0) / 12.0);
     }
 
     /** When an opponent is also within reach of the ball, the stronger challenge is likelier to win it. */
@@ -501,6 +531,7 @@ public final class Match {
     }
 
     private void takeControl(Player p) {
+        passReceiver = -1;
         controller = p.index;
         lastToucher = p.index;
         lastControl = p.side;
@@ -519,6 +550,51 @@ public final class Match {
             pendingTackler = -1;
         }
         carryBall(p);
+    }
+
+    /**
+     * A goalkeeper's reflex, part of the engine's saves rather than a decision: once he has
+     * reacted to a shot at his goal (0.25 s for the slowest Respond, 0.1 s for the quickest), he
+     * moves across his line toward where the ball will pass it.
+     */
+    private void keeperReflex(double now) {
+        Player k = players[keepers[players[shooter].side.opponent().ordinal()]];
+        double reaction = 0.25 - 0.15 * k.skills.fraction(Skill.RESPOND);
+        if (now < k.downUntil || now - shotTime < reaction || !isKeeperInOwnArea(k)) {
+            return;
+        }
+        double goalX = -k.side.attackSign() * Pitch.HALF_LENGTH;
+        if ((goalX - ball.x) * ball.vx <= 0 || Math.abs(ball.vx) < 1e-6) {
+            return;
+        }
+        double t = (k.x - ball.x) / ball.vx;
+        if (t < 0) {
+            return;
+        }
+        double y = ball.y + ball.vy * t;
+        double limit = Pitch.GOAL_HALF_WIDTH + 0.5;
+        y = Math.max(-limit, Math.min(limit, y));
+        k.runTo(k.x, y, k.topSpeed);
+    }
+
+    /**
+     * The intended receiver of a pass in flight comes to meet it, as any footballer does once
+     * the ball is played to him: he runs to the nearest point of its path between where it is and
+     * where it will land or stop.
+     */
+    private void receiverReflex() {
+        if (controller >= 0) {
+            passReceiver = -1;
+            return;
+        }
+        Player r = players[passReceiver];
+        if (time() < r.downUntil) {
+            return;
+        }
+        double t = Planar.closestT(r.x, r.y, ball.x, ball.y, passEndX, passEndY);
+        double tx = ball.x + t * (passEndX - ball.x);
+        double ty = ball.y + t * (passEndY - ball.y);
+        r.runTo(tx, ty, r.topSpeed);
     }
 
     /** Whether p is a goalkeeper standing in his own penalty area, where he may use his hands. */
@@ -589,6 +665,16 @@ public final class Match {
      * @return false when the player cannot play the ball now
      */
     public boolean kick(int i, double vx, double vy, double vz, double spin, int actionId, EventType type) {
+        return kick(i, vx, vy, vz, spin, actionId, type, -1);
+    }
+
+    /**
+     * Kicks the ball as {@link #kick(int, double, double, double, double, int, EventType)} does; a
+     * pass names its intended {@code receiver} (or -1), who then moves to meet it, while his
+     * teammates let a moving pass run past them.
+     */
+    public boolean kick(int i, double vx, double vy, double vz, double spin, int actionId, EventType type,
+                        int receiver) {
         if (!canPlayBall(i)) {
             return false;
         }
@@ -608,6 +694,21 @@ public final class Match {
         pendingTackler = -1;
         pendingPasser = type == EventType.PASS ? i : -1;
         shooter = type == EventType.SHOT ? i : -1;
+        shotTime = time();
+        passReceiver = -1;
+        if (type == EventType.PASS && receiver >= 0 && receiver != i && players[receiver].side == p.side) {
+            passReceiver = receiver;
+            if (vz > 1.0) {
+                physics.landing(ball, DT, landed);
+                passEndX = landed.x;
+                passEndY = landed.y;
+            } else {
+                double h = Math.sqrt(vx * vx + vy * vy);
+                double d = h > 1e-9 ? physics.rollingDistance(h) : 0;
+                passEndX = ball.x + (h > 1e-9 ? vx / h * d : 0);
+                passEndY = ball.y + (h > 1e-9 ? vy / h * d : 0);
+            }
+        }
         if (type != null) {
             emit(type, p.side, i, -1, actionId, true);
         }
@@ -641,7 +742,11 @@ public final class Match {
         double attack = ((sliding ? a.fraction(Skill.SLIDING) : a.fraction(Skill.TACKLE))
                 + a.fraction(Skill.AGGRESSIVE) + a.fraction(Skill.STRENGTH) + a.fraction(Skill.DEFENSIVE)) / 4;
         double defend = (d.fraction(Skill.DRIBBLE) + d.fraction(Skill.BALANCE) + d.fraction(Skill.STRENGTH)) / 3;
-        double pWin = 0.45 + 0.6 * (attack - defend);
+        // A carrier who shields the ball (body between it and the tackler) is harder to rob:
+        // from straight behind the odds drop by 0.15.
+        double toTackler = Math.atan2(t.y - c.y, t.x - c.x);
+        double facing = Math.cos(Angles.diff(toTackler, c.heading));
+        double pWin = 0.6 + 0.6 * (attack - defend) - 0.075 * (1 - facing);
         // An inconsistent tackler's odds are spread toward a coin toss.
         pWin = 0.5 + (pWin - 0.5) / t.noiseScale;
         pWin = Math.max(0.1, Math.min(0.9, pWin));
@@ -670,6 +775,7 @@ public final class Match {
     }
 
     private void takeControlAfterTackle(Player t, int actionId) {
+        passReceiver = -1;
         emit(EventType.TACKLE, t.side, t.index, -1, actionId, true);
         pendingTackler = -1;
         pendingPasser = -1;
@@ -696,6 +802,7 @@ public final class Match {
         lastControl = null;
         lastToucher = -1;
         pendingPasser = -1;
+        passReceiver = -1;
         shooter = -1;
         pendingTackler = -1;
         ball.set(0, 0, ballParams.radius(), 0, 0, 0);

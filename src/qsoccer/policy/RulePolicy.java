@@ -76,8 +76,9 @@ public final class RulePolicy implements Policy {
 
     static RuleTable midfielder() {
         return RuleTable.forRole("MID")
-                .when(I_HAVE_BALL, CAN_SHOOT, IN_SHOOTING_RANGE, CLEAR_FOR_SHOOT).play("shoot when in range and clear", NORMAL_SHOOT)
-                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_LONG_SHOT_AREA, CLEAR_FOR_SHOOT).play("shoot from distance", LONG_SHOOT)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, CLEAR_FOR_SHOOT).play("shoot in the box when clear", NORMAL_SHOOT)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_LONG_SHOT_AREA, CLEAR_FOR_SHOOT).sometimes(0.15)
+                    .play("now and then, shoot from distance", LONG_SHOOT)
                 .when(I_HAVE_BALL, IN_CENTERING_AREA, TEAMMATE_IN_OPPONENT_AREA).play("cross it into the box", CENTERING)
                 .when(I_HAVE_BALL, CAN_THROUGH_PASS).play("slide a through ball", THROUGH_PASS)
                 .when(I_HAVE_BALL, CAN_PASS, OBSTRUCTION).play("pass out of pressure", SHORT_PASS)
@@ -99,8 +100,10 @@ public final class RulePolicy implements Policy {
 
     static RuleTable attacker() {
         return RuleTable.forRole("ATT")
-                .when(I_HAVE_BALL, CAN_SHOOT, IN_SHOOTING_RANGE, CLEAR_FOR_SHOOT).play("shoot when in range and clear", NORMAL_SHOOT)
-                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA).play("shoot in the box", NORMAL_SHOOT)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, CLEAR_FOR_SHOOT).play("shoot in the box when clear", NORMAL_SHOOT)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA).sometimes(0.5).play("shoot through traffic", NORMAL_SHOOT)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_LONG_SHOT_AREA, CLEAR_FOR_SHOOT).sometimes(0.15)
+                    .play("now and then, shoot from distance", LONG_SHOOT)
                 .when(I_HAVE_BALL, IN_CENTERING_AREA, TEAMMATE_IN_OPPONENT_AREA).play("cross it into the box", CENTERING)
                 .when(I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA).play("turn toward goal", TURNING)
                 .when(I_HAVE_BALL).unless(OBSTRUCTION).play("take it into the box", DRIBBLE)

@@ -1,0 +1,145 @@
+package qsoccer.knowledge;
+
+/**
+ * One learner's chain of decisions since his previous reward event, during one match; a reward
+ * updates the chain into his Q table, newest decision first, and starts a new chain.
+ *
+ * <p>The chain rule. With decisions d_1..d_n (d_n the newest) and reward r:
+ * <ul>
+ *   <li>d_n earned the reward and the reward event ends its episode, so its target is r;
+ *   <li>each earlier d_k gets no immediate reward, so its target is
+ *       {@code gamma * maxQ(s_{k+1})}, read after d_{k+1} was updated: walking backward carries
+ *       the reward down the chain (thesis Figure 2-3, "update sequences of episodes");
+ *   <li>each target enters the table through the averaged rule of {@link QTable#update}.
+ * </ul>
+ * On first visits a chain of three with r = 100 and gamma = 0.9 gets 81, 90, 100.
+ *
+ * <p>The cap. A player decides every fraction of a second, so the chain since the last reward
+ * can be long and its early decisions had little to do with the reward. Only the newest
+ * {@code maxDecisions} decisions (default 64) are kept, and of those only the ones at most
+ * {@code maxSeconds} older than the newest decision (default: no time limit) are updated. Older
+ * decisions are dropped unrewarded, as are decisions still pending when the match ends: a
+ * decision is knowledge only once a reward reached it.
+ *
+ * <p>Recording allocates nothing (a ring buffer); a reward allocates nothing once the table has
+ * seen the pairs.
+ */
+public final class ExperienceLog {
+    /** The default chain length cap. */
+    public static final int DEFAULT_MAX_DECISIONS = 64;
+
+    /** The default discount. */
+    public static final double DEFAULT_GAMMA = 0.9;
+
+    private final long[] inputs;
+    private final int[] actions;
+    private final double[] times;
+    private final double maxSeconds;
+    /** Ring position of the oldest kept decision. */
+    private int head;
+    private int count;
+
+    /** A log with the default caps: 64 decisions, no time limit. */
+    public ExperienceLog() {
+        this(DEFAULT_MAX_DECISIONS, Double.POSITIVE_INFINITY);
+    }
+
+    /**
+     * @param maxDecisions at most this many of the newest decisions are rewarded (at least 1)
+     * @param maxSeconds only decisions at most this long before the newest one are rewarded
+     *     (positive, or infinite for no limit)
+     */
+    public ExperienceLog(int maxDecisions, double maxSeconds) {
+        if (maxDecisions < 1) {
+            throw new IllegalArgumentException("maxDecisions " + maxDecisions + " is not positive");
+        }
+        if (!(maxSeconds > 0)) {
+            throw new IllegalArgumentException("maxSeconds " + maxSeconds + " is not positive");
+        }
+        inputs = new long[maxDecisions];
+        actions = new int[maxDecisions];
+        times = new double[maxDecisions];
+        this.maxSeconds = maxSeconds;
+    }
+
+    /** The chain length cap. */
+    public int maxDecisions() {
+        return inputs.length;
+    }
+
+    /** The chain age cap in seconds (infinite for none). */
+    public double maxSeconds() {
+        return maxSeconds;
+    }
+
+    /** The number of decisions waiting for a reward (at most {@link #maxDecisions()}). */
+    public int size() {
+        return count;
+    }
+
+    /**
+     * Logs a decision; when the chain is full, the oldest decision is dropped unrewarded.
+     *
+     * @param time match time in seconds, not decreasing within a match
+     */
+    public void record(long inputs, int action, double time) {
+        QTable.check(inputs, action);
+        int cap = this.inputs.length;
+        int at;
+        if (count < cap) {
+            at = (head + count) % cap;
+            count++;
+        } else {
+            at = head;
+            head = (head + 1) % cap;
+        }
+        this.inputs[at] = inputs;
+        actions[at] = action;
+        times[at] = time;
+    }
+
+    /**
+     * Gives reward {@code r} to the newest decision, propagates it back along the chain into
+     * {@code table} (see the class comment) and empties the chain. A reward with no decision
+     * pending reaches nothing.
+     *
+     * @return the number of decisions updated
+     */
+    public int reward(double r, QTable table, double gamma) {
+        if (!Double.isFinite(r)) {
+            throw new IllegalArgumentException("reward " + r + " is not finite");
+        }
+        if (!(gamma >= 0 && gamma <= 1)) {
+            throw new IllegalArgumentException("gamma " + gamma + " is not in [0, 1]");
+        }
+        int cap = inputs.length;
+        int updated = 0;
+        if (count > 0) {
+            int newest = (head + count - 1) % cap;
+            double newestTime = times[newest];
+            double target = r;
+            long next = 0;
+            for (int k = 0; k < count; k++) {
+                int at = (newest - k + cap) % cap;
+                if (k > 0) {
+                    // Times do not decrease along the chain, so everything further back is older still.
+                    if (newestTime - times[at] > maxSeconds) {
+                        break;
+                    }
+                    target = gamma * table.maxQ(next);
+                }
+                table.update(inputs[at], actions[at], target);
+                next = inputs[at];
+                updated++;
+            }
+        }
+        clear();
+        return updated;
+    }
+
+    /** Drops every pending decision unrewarded (end of match, or a new match). */
+    public void clear() {
+        head = 0;
+        count = 0;
+    }
+}
