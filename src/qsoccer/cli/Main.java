@@ -11,7 +11,8 @@ public final class Main {
     private Main() {}
 
     static List<Command> commands() {
-        return List.of(new MatchCommand());
+        return List.of(new ExperimentCommand(), new MatchCommand(), new TrainCommand(), new EvaluateCommand(), new ViewCommand(),
+                new WatchCommand(), new RenderCommand(), new ExportCommand(), new BenchCommand());
     }
 
     public static void main(String[] args) {

@@ -9,6 +9,7 @@ import qsoccer.match.Match;
 import qsoccer.match.Side;
 import qsoccer.match.TeamSheet;
 import qsoccer.policy.Policy;
+import qsoccer.replay.Recorder;
 import qsoccer.sim.MatchStats;
 import qsoccer.sim.Simulation;
 import qsoccer.sim.TraceWriter;
@@ -32,7 +33,7 @@ final class MatchCommand implements Command {
     public String help() {
         return """
             usage: match [--home P] [--away P] [--home-sheet F.csv] [--away-sheet F.csv]
-                         [--seed N] [--minutes M] [--trace F.csv]
+                         [--seed N] [--minutes M] [--replay F.qsr] [--trace F.csv]
 
             Plays one match headless and prints one line per statistic,
             "stat <name> <home> <away>", then the score "home <goals> - <goals> away".
@@ -43,6 +44,7 @@ final class MatchCommand implements Command {
               --away-sheet F    team sheet CSV replacing the default away sheet
               --seed N          the match's seed (default 1)
               --minutes M       simulated minutes, two halves (default 10)
+              --replay F.qsr    record the match for view, render and export
               --trace F.csv     write one row per decision:
                                 time_s,team,number,role,inputs,action,policy
             Keepers always play by the rules (the goalkeeper is not trained).
@@ -52,12 +54,13 @@ final class MatchCommand implements Command {
     @Override
     public int run(String[] args, PrintStream out, PrintStream err) {
         Options o = Options.parse(name(), args,
-                Set.of("home", "away", "home-sheet", "away-sheet", "seed", "minutes", "trace"),
+                Set.of("home", "away", "home-sheet", "away-sheet", "seed", "minutes", "replay", "trace"),
                 Set.of("quiet"));
         o.noPositional();
         long seed = o.integer("seed", DEFAULT_SEED, Long.MIN_VALUE, Long.MAX_VALUE);
         double minutes = o.positive("minutes", DEFAULT_MINUTES, 1000);
         Path trace = o.outputFile("trace");
+        Path replay = o.outputFile("replay");
         TeamSheet home = Teams.sheet(o, "home-sheet", true);
         TeamSheet away = Teams.sheet(o, "away-sheet", false);
         Policy[] policies = new Policy[Match.PLAYERS];
@@ -72,7 +75,12 @@ final class MatchCommand implements Command {
             tracer = new TraceWriter();
             sim.addDecisionListener(tracer);
         }
+        // The recorder only reads the match, so recording leaves the result of a seed unchanged.
+        Recorder recorder = replay == null ? null : Recorder.attach(sim, seed);
         sim.run();
+        if (recorder != null) {
+            recorder.write(replay);
+        }
         if (tracer != null) {
             tracer.write(trace);
         }

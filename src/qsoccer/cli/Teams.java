@@ -4,6 +4,8 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 
 import qsoccer.io.BadInputException;
+import qsoccer.learn.LearningTeam;
+import qsoccer.learn.ModelFolder;
 import qsoccer.match.Match;
 import qsoccer.match.Role;
 import qsoccer.match.TeamSheet;
@@ -28,20 +30,22 @@ final class Teams {
      * folder. Every keeper plays by the rules (thesis 1.2: the goalkeeper is not trained).
      */
     static void fill(Policy[] all, int first, TeamSheet sheet, String option, String word) {
-        Policy outfield;
-        switch (word) {
-            case "rule" -> outfield = new RulePolicy();
-            case "random" -> outfield = new RandomPolicy();
-            default -> {
-                Path dir = Path.of(word);
-                if (!Files.isDirectory(dir)) {
-                    throw new BadInputException("--" + option + ": expected rule, random or a model folder, got \""
-                            + word + "\"");
-                }
-                throw new BadInputException("--" + option + ": " + word
-                        + " is not a model folder (no manifest.properties)");
-            }
+        if (word.equals("rule") || word.equals("random")) {
+            fillWord(all, first, sheet, word);
+            return;
         }
+        Path dir = Path.of(word);
+        if (!Files.isDirectory(dir)) {
+            throw new BadInputException("--" + option + ": expected rule, random or a model folder, got \"" + word + "\"");
+        }
+        LearningTeam team = ModelFolder.load(dir, sheet);
+        // Explain: a replay or the viewer can show the outputs behind each choice.
+        System.arraycopy(team.policies(0, true), 0, all, first, Match.TEAM_SIZE);
+    }
+
+    /** Fills one side with the rule or random policy (keeper: rule). */
+    static void fillWord(Policy[] all, int first, TeamSheet sheet, String word) {
+        Policy outfield = word.equals("rule") ? new RulePolicy() : new RandomPolicy();
         Policy keeper = new RulePolicy();
         for (int k = 0; k < Match.TEAM_SIZE; k++) {
             all[first + k] = sheet.players().get(k).role() == Role.GK ? keeper : outfield;

@@ -868,8 +868,8 @@ public final class Match {
             return;
         }
         MatchEvent e = new MatchEvent(time(), type, side, player, other, actionId, success);
-        for (MatchListener l : listeners) {
-            l.onEvent(e);
+        for (int i = 0; i < listeners.size(); i++) {
+            listeners.get(i).onEvent(e);
         }
     }
 

@@ -121,6 +121,19 @@ public final class Simulation {
         }
     }
 
+    /**
+     * Makes {@code n} decisions at the current moment, cycling over the players, without stepping
+     * the world: for measuring the cost of a decision (perceive, encode, choose, start the action).
+     */
+    public void decideRepeatedly(int n) {
+        double now = match.time();
+        int controller = match.controller();
+        for (int k = 0; k < n; k++) {
+            int i = k % Match.PLAYERS;
+            decide(match.player(i), controller == i, now);
+        }
+    }
+
     private void decide(Player p, boolean has, double now) {
         int i = p.index;
         Sensors.perceive(match, i, memories[i], seeds.perception());
@@ -137,8 +150,8 @@ public final class Simulation {
         hadBall[i] = has;
         p.nextDecision = now + p.decisionInterval;
         decisionCount++;
-        for (DecisionListener l : decisionListeners) {
-            l.onDecision(p, d, a, policies[i]);
+        for (int k = 0; k < decisionListeners.size(); k++) {
+            decisionListeners.get(k).onDecision(p, d, a, policies[i]);
         }
         executor.start(p, a);
     }

@@ -1,0 +1,55 @@
+package qsoccer.cli;
+
+import java.io.IOException;
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Set;
+
+import qsoccer.experiment.Benchmarks;
+import qsoccer.io.BadInputException;
+
+/** {@code bench}: measures and prints the throughput figures, one {@code key=value} line each. */
+final class BenchCommand implements Command {
+    @Override
+    public String name() {
+        return "bench";
+    }
+
+    @Override
+    public String summary() {
+        return "measure the simulator's throughput figures";
+    }
+
+    @Override
+    public String help() {
+        return """
+            usage: bench [--repeats N]
+
+            Warms up, then measures each figure N times (default 5) in this process and
+            prints the median as key=value: the simulated seconds per wall-clock second of
+            a 10-minute match with network policies and with random ones, decisions per
+            second, network forward passes and training example-epochs per second, matches
+            per second and the speed-up on two threads, and the peak heap of
+            experiment --quick. Run it on an idle machine; it takes a few minutes.
+            """;
+    }
+
+    @Override
+    public int run(String[] args, PrintStream out, PrintStream err) {
+        Options o = Options.parse(name(), args, Set.of("repeats"), Set.of("quiet"));
+        o.noPositional();
+        int repeats = (int) o.integer("repeats", 5, 1, 1000);
+        Path scratch;
+        try {
+            scratch = Files.createTempDirectory("qsoccer-bench");
+        } catch (IOException e) {
+            throw new BadInputException("cannot create a temporary folder: " + e.getMessage());
+        }
+        new Benchmarks(repeats, (k, v) -> {
+            out.println(k + "=" + v);
+            out.flush();
+        }).run(scratch);
+        return 0;
+    }
+}

@@ -1,0 +1,110 @@
+package qsoccer.cli;
+
+import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Locale;
+import java.util.Set;
+
+import qsoccer.io.BadInputException;
+import qsoccer.learn.LearningTeam;
+import qsoccer.learn.ModelFolder;
+import qsoccer.learn.TrainingRun;
+import qsoccer.learn.Variant;
+import qsoccer.match.TeamSheet;
+import qsoccer.sim.Seeds;
+
+/** {@code train}: a learning team trains against the rule team and is saved as a model folder. */
+final class TrainCommand implements Command {
+    @Override
+    public String name() {
+        return "train";
+    }
+
+    @Override
+    public String summary() {
+        return "train a learning team against the rule team into a model folder";
+    }
+
+    @Override
+    public String help() {
+        return """
+            usage: train --variant V --model DIR [--matches N] [--seed N] [--minutes M] [--quiet]
+
+            Trains 10 learners (the keeper plays by the rules) against the rule-based
+            team, learning as they play, and writes the model folder DIR
+            (manifest.properties, experience-<number>.csv, network-<number>.txt).
+            If DIR already holds a model of the same variant, training continues from it.
+
+              --variant V   proposed, decomposition, transfer, plain, or switches joined
+                            by '+': decompose, transfer, network (e.g. decompose+network)
+              --model DIR   the model folder to write
+              --matches N   training matches (default 30)
+              --seed N      the run's seed (default 1)
+              --minutes M   simulated minutes per match (default 10)
+            """;
+    }
+
+    @Override
+    public int run(String[] args, PrintStream out, PrintStream err) {
+        Options o = Options.parse(name(), args, Set.of("variant", "model", "matches", "seed", "minutes"), Set.of("quiet"));
+        o.noPositional();
+        if (!o.has("variant")) {
+            throw new BadInputException("--variant is required (see train --help)");
+        }
+        if (!o.has("model")) {
+            throw new BadInputException("--model is required (see train --help)");
+        }
+        Variant variant;
+        try {
+            variant = Variant.parse(o.string("variant", ""));
+        } catch (BadInputException e) {
+            throw new BadInputException("--variant: " + e.getMessage());
+        }
+        int matches = (int) o.integer("matches", 30, 1, 1_000_000);
+        long seed = o.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
+        double minutes = o.positive("minutes", 10, 1000);
+        Path dir = Path.of(o.string("model", ""));
+        if (Files.exists(dir) && !Files.isDirectory(dir)) {
+            throw new BadInputException("--model: " + dir + " is a file, expected a folder");
+        }
+        TeamSheet home = TeamSheet.defaultHome();
+        TeamSheet away = TeamSheet.defaultAway();
+        LearningTeam team;
+        if (Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST))) {
+            team = ModelFolder.load(dir, home);
+            if (!team.variant().equals(variant)) {
+                throw new BadInputException("--model: " + dir + " holds a " + team.variant().name()
+                        + " model, not " + variant.name());
+            }
+        } else {
+            team = new LearningTeam(variant, home, seed);
+        }
+        Progress progress = new Progress(err, o.flag("quiet"));
+        int gf = 0;
+        int ga = 0;
+        long simNanos = 0;
+        long learnNanos = 0;
+        for (int m = 0; m < matches; m++) {
+            long matchSeed = Seeds.derive(team.seed(), Seeds.of("train"), Seeds.of(variant.name()), team.matchesTrained());
+            TrainingRun.MatchReport r = TrainingRun.trainOne(team, away, matchSeed, minutes);
+            gf += r.goalsFor();
+            ga += r.goalsAgainst();
+            simNanos += r.simNanos();
+            learnNanos += r.learnNanos();
+            progress.show(String.format(Locale.ROOT, "train %s: match %d/%d, goals %d-%d, knowledge %d",
+                    variant.name(), m + 1, matches, gf, ga, team.knowledge()), (m + 1.0) / matches);
+        }
+        progress.done();
+        ModelFolder.save(team, dir);
+        out.printf(Locale.ROOT, "trained %s for %d matches (%d in all): goals %d-%d, knowledge %d, training set %d%n",
+                variant.name(), matches, team.matchesTrained(), gf, ga, team.knowledge(), team.trainingSetSize());
+        if (variant.network()) {
+            out.printf(Locale.ROOT, "network: mae %.4f, agreement %.4f%n", team.mae(), team.agreement());
+        }
+        out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s%n", simNanos / 1e9,
+                learnNanos / 1e9);
+        out.println("model written to " + dir);
+        return 0;
+    }
+}

@@ -1,0 +1,192 @@
+package qsoccer.experiment;
+
+import java.lang.management.ManagementFactory;
+import java.lang.management.MemoryPoolMXBean;
+import java.lang.management.MemoryType;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.Arrays;
+import java.util.LinkedHashMap;
+import java.util.List;
+import java.util.Map;
+import java.util.SplittableRandom;
+import java.util.function.LongSupplier;
+
+import qsoccer.action.Action;
+import qsoccer.learn.LearningTeam;
+import qsoccer.learn.TrainingRun;
+import qsoccer.learn.Variant;
+import qsoccer.match.Match;
+import qsoccer.match.Role;
+import qsoccer.match.TeamSheet;
+import qsoccer.nn.Network;
+import qsoccer.perception.Inputs;
+import qsoccer.policy.Policy;
+import qsoccer.policy.RandomPolicy;
+import qsoccer.policy.RulePolicy;
+import qsoccer.sim.MatchSeries;
+import qsoccer.sim.Seeds;
+import qsoccer.sim.Simulation;
+
+/**
+ * The throughput figures of {@code bench}: each one warmed up, then measured several times in
+ * this process, and reported as the median.
+ */
+public final class Benchmarks {
+    /** Receives each figure as it is measured. */
+    @FunctionalInterface
+    public interface Sink {
+        void figure(String key, String value);
+    }
+
+    private final int repeats;
+    private final Sink sink;
+
+    public Benchmarks(int repeats, Sink sink) {
+        this.repeats = Math.max(1, repeats);
+        this.sink = sink;
+    }
+
+    /** Median of {@code repeats} measurements, after one warm-up. */
+    private double median(java.util.function.DoubleSupplier m) {
+        m.getAsDouble();
+        double[] v = new double[repeats];
+        for (int i = 0; i < repeats; i++) {
+            v[i] = m.getAsDouble();
+        }
+        Arrays.sort(v);
+        return v[repeats / 2];
+    }
+
+    /** A trained network team, for the network-policy figures. */
+    private static LearningTeam networkTeam() {
+        LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 1);
+        for (int m = 0; m < 3; m++) {
+            TrainingRun.trainOne(t, TeamSheet.defaultAway(), Seeds.derive(1, 99, m), 3);
+        }
+        return t;
+    }
+
+    private static Policy[] both(Policy[] home, Policy[] away) {
+        Policy[] all = new Policy[Match.PLAYERS];
+        System.arraycopy(home, 0, all, 0, Match.TEAM_SIZE);
+        System.arraycopy(away, 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
+        return all;
+    }
+
+    static Policy[] side(String word) {
+        Policy[] p = new Policy[Match.TEAM_SIZE];
+        TeamSheet sheet = TeamSheet.defaultHome();
+        Policy outfield = word.equals("rule") ? new RulePolicy() : new RandomPolicy();
+        for (int k = 0; k < Match.TEAM_SIZE; k++) {
+            p[k] = sheet.players().get(k).role() == Role.GK ? new RulePolicy() : outfield;
+        }
+        return p;
+    }
+
+    /** Runs every figure. */
+    public void run(Path scratch) {
+        sink.figure("cores", Integer.toString(Runtime.getRuntime().availableProcessors()));
+        sink.figure("jvm", System.getProperty("java.vm.name") + " " + System.getProperty("java.version"));
+        LearningTeam nets = networkTeam();
+        TeamSheet home = TeamSheet.defaultHome();
+        TeamSheet away = TeamSheet.defaultAway();
+        double minutes = 10;
+        double rtNet = median(() -> {
+            Simulation s = new Simulation(home, away, minutes, 7, both(nets.policies(0, false), nets.policies(0, false)));
+            long t0 = System.nanoTime();
+            s.run();
+            return minutes * 60 / ((System.nanoTime() - t0) / 1e9);
+        });
+        sink.figure("sim_realtime_factor_1thread", String.format(java.util.Locale.ROOT, "%.0f", rtNet));
+        double rtRandom = median(() -> {
+            Simulation s = new Simulation(home, away, minutes, 7, both(side("random"), side("random")));
+            long t0 = System.nanoTime();
+            s.run();
+            return minutes * 60 / ((System.nanoTime() - t0) / 1e9);
+        });
+        sink.figure("sim_realtime_factor_random_1thread", String.format(java.util.Locale.ROOT, "%.0f", rtRandom));
+        double decisions = median(() -> {
+            Simulation s = new Simulation(home, away, minutes, 7, both(nets.policies(0, false), nets.policies(0, false)));
+            for (int i = 0; i < 2000; i++) {
+                s.tick();
+            }
+            int n = 200_000;
+            long t0 = System.nanoTime();
+            s.decideRepeatedly(n);
+            return n / ((System.nanoTime() - t0) / 1e9);
+        });
+        sink.figure("decisions_per_s_1thread", String.format(java.util.Locale.ROOT, "%.0f", decisions));
+        Network net = new Network(Inputs.COUNT, LearningTeam.HIDDEN, Action.COUNT, new SplittableRandom(3));
+        long[] bits = new long[4096];
+        SplittableRandom r = new SplittableRandom(4);
+        for (int i = 0; i < bits.length; i++) {
+            bits[i] = r.nextLong() & ((1L << Inputs.COUNT) - 1);
+        }
+        double forward = median(() -> {
+            int n = 2_000_000;
+            long sink2 = 0;
+            long t0 = System.nanoTime();
+            for (int i = 0; i < n; i++) {
+                long b = bits[i & 4095];
+                sink2 += net.bestAction(b, Action.legalMask((b & 4) != 0));
+            }
+            double s = (System.nanoTime() - t0) / 1e9;
+            return sink2 == Long.MIN_VALUE ? 0 : n / s;
+        });
+        sink.figure("network_forward_per_s", String.format(java.util.Locale.ROOT, "%.0f", forward));
+        double train = median(() -> {
+            int n = 500_000;
+            long t0 = System.nanoTime();
+            for (int i = 0; i < n; i++) {
+                long b = bits[i & 4095];
+                net.trainExample(b, (int) (b % 28), 0.5);
+            }
+            return n / ((System.nanoTime() - t0) / 1e9);
+        });
+        sink.figure("network_train_examples_per_s", String.format(java.util.Locale.ROOT, "%.0f", train));
+        int matches = 8;
+        LongSupplier one = () -> {
+            long t0 = System.nanoTime();
+            MatchSeries.play(home, i -> side("rule"), away, i -> side("rule"), matches, i -> Seeds.derive(5, i), minutes, 1);
+            return System.nanoTime() - t0;
+        };
+        LongSupplier two = () -> {
+            long t0 = System.nanoTime();
+            MatchSeries.play(home, i -> side("rule"), away, i -> side("rule"), matches, i -> Seeds.derive(5, i), minutes, 2);
+            return System.nanoTime() - t0;
+        };
+        double t1 = median(() -> one.getAsLong());
+        double t2 = median(() -> two.getAsLong());
+        sink.figure("matches_per_s_10min_2threads", String.format(java.util.Locale.ROOT, "%.2f", matches / (t2 / 1e9)));
+        sink.figure("experiment_speedup_2threads", String.format(java.util.Locale.ROOT, "%.2f", t1 / t2));
+        Map<String, String> extra = new LinkedHashMap<>();
+        extra.put("heap_mb_experiment_quick", String.format(java.util.Locale.ROOT, "%.0f", quickHeap(scratch)));
+        for (Map.Entry<String, String> e : extra.entrySet()) {
+            sink.figure(e.getKey(), e.getValue());
+        }
+    }
+
+    /** Peak heap (all heap pools' peaks added up) while {@code experiment --quick} runs, in MB. */
+    static double quickHeap(Path scratch) {
+        System.gc();
+        List<MemoryPoolMXBean> pools = ManagementFactory.getMemoryPoolMXBeans();
+        for (MemoryPoolMXBean p : pools) {
+            p.resetPeakUsage();
+        }
+        try {
+            Path out = Files.createTempDirectory(scratch, "bench-quick");
+            new ExperimentRunner(ExperimentConfig.quick(), out.resolve("q"), Runtime.getRuntime().availableProcessors(),
+                    null).run();
+        } catch (java.io.IOException e) {
+            return Double.NaN;
+        }
+        long peak = 0;
+        for (MemoryPoolMXBean p : pools) {
+            if (p.getType() == MemoryType.HEAP) {
+                peak += p.getPeakUsage().getUsed();
+            }
+        }
+        return peak / 1e6;
+    }
+}

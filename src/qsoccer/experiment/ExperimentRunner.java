@@ -1,0 +1,319 @@
+package qsoccer.experiment;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.Comparator;
+import java.util.List;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.concurrent.atomic.AtomicLong;
+
+import qsoccer.io.AtomicFiles;
+import qsoccer.io.BadInputException;
+import qsoccer.learn.LearningTeam;
+import qsoccer.learn.ModelFolder;
+import qsoccer.learn.TrainingRun;
+import qsoccer.learn.Variant;
+import qsoccer.match.Match;
+import qsoccer.match.Role;
+import qsoccer.match.TeamSheet;
+import qsoccer.policy.Policy;
+import qsoccer.policy.RandomPolicy;
+import qsoccer.policy.RulePolicy;
+import qsoccer.sim.MatchSeries;
+import qsoccer.replay.Recorder;
+import qsoccer.sim.Seeds;
+import qsoccer.sim.Simulation;
+
+/**
+ * Runs an experiment (thesis 5.3): for each variant and seed, a learning team trains against the
+ * rule team in blocks; after each block its greedy team is evaluated on fresh seeds with no
+ * learning. Jobs (one per variant and seed) run in parallel; every match's seed comes from its
+ * coordinates, so results do not depend on the number of threads. After each block the team is
+ * saved and results.csv rewritten, atomically, so a killed run resumes from its last block.
+ */
+public final class ExperimentRunner {
+    /** Receives progress: a description and the share of the work done. */
+    @FunctionalInterface
+    public interface ProgressListener {
+        void progress(String what, double shareDone);
+    }
+
+    static final String ARGS_FILE = "experiment.properties";
+    static final String RESULTS = "results.csv";
+
+    private final ExperimentConfig config;
+    private final Path out;
+    private final int threads;
+    private final ProgressListener progress;
+    private final List<ResultRow> rows = new ArrayList<>();
+    private final AtomicLong unitsDone = new AtomicLong();
+    private long unitsTotal;
+    /** For tests: fail after this many new rows, as a killed run would stop (0: never). */
+    int stopAfterRows;
+    private int newRows;
+
+    public ExperimentRunner(ExperimentConfig config, Path out, int threads, ProgressListener progress) {
+        this.config = config;
+        this.out = out;
+        this.threads = Math.max(1, threads);
+        this.progress = progress;
+    }
+
+    /** Runs (or resumes) the experiment and returns all rows in their final order. */
+    public List<ResultRow> run() {
+        prepareFolder();
+        rows.addAll(readExistingRows());
+        List<Job> jobs = new ArrayList<>();
+        for (int s = 0; s < config.seeds(); s++) {
+            jobs.add(new Job("rule", null, s));
+            jobs.add(new Job("random", null, s));
+        }
+        for (Variant v : config.variants()) {
+            for (int s = 0; s < config.seeds(); s++) {
+                jobs.add(new Job(v.name(), v, s));
+            }
+        }
+        // Work units: an evaluation match is one, a training match two (it also learns).
+        long perVariantSeed = (long) config.blocks() * (2L * config.trainPerBlock() + config.evalMatches());
+        unitsTotal = (long) config.variants().size() * config.seeds() * perVariantSeed
+                + 2L * config.seeds() * config.evalMatches();
+        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, jobs.size()));
+        try {
+            List<Future<?>> fs = new ArrayList<>();
+            for (Job j : jobs) {
+                fs.add(pool.submit(j::run));
+            }
+            for (Future<?> f : fs) {
+                f.get();
+            }
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new IllegalStateException("interrupted", e);
+        } catch (ExecutionException e) {
+            Throwable c = e.getCause();
+            if (c instanceof RuntimeException re) {
+                throw re;
+            }
+            throw new IllegalStateException(c);
+        } finally {
+            pool.shutdownNow();
+        }
+        synchronized (rows) {
+            return sorted(rows);
+        }
+    }
+
+    /** The output folder: new, or one this same experiment started (then resumed). */
+    private void prepareFolder() {
+        if (Files.exists(out) && !Files.isDirectory(out)) {
+            throw new BadInputException("--out: " + out + " is a file, expected a folder");
+        }
+        Path args = out.resolve(ARGS_FILE);
+        String want = "# qsoccer experiment\n" + config.describe();
+        if (Files.exists(args)) {
+            String have;
+            try {
+                have = Files.readString(args, StandardCharsets.UTF_8);
+            } catch (IOException e) {
+                throw new BadInputException("--out: cannot read " + args + ": " + AtomicFiles.describe(e));
+            }
+            if (!have.equals(want)) {
+                throw new BadInputException("--out: " + out + " holds results of other arguments (see " + args
+                        + "); use another --out, or delete the folder to start again");
+            }
+        } else {
+            try {
+                if (Files.isDirectory(out) && Files.list(out).findAny().isPresent()) {
+                    throw new BadInputException("--out: " + out + " is not empty and holds no experiment; use another --out");
+                }
+            } catch (IOException e) {
+                throw new BadInputException("--out: cannot read " + out + ": " + AtomicFiles.describe(e));
+            }
+            AtomicFiles.writeText(args, w -> w.append(want));
+        }
+    }
+
+    private List<ResultRow> readExistingRows() {
+        Path f = out.resolve(RESULTS);
+        List<ResultRow> r = new ArrayList<>();
+        if (!Files.exists(f)) {
+            return r;
+        }
+        try {
+            List<String> lines = Files.readAllLines(f, StandardCharsets.UTF_8);
+            for (int i = 1; i < lines.size(); i++) {
+                ResultRow row = ResultRow.parse(lines.get(i));
+                if (row == null) {
+                    throw new BadInputException(f + ":" + (i + 1) + ": not a results row; delete the folder to start again");
+                }
+                r.add(row);
+            }
+        } catch (IOException e) {
+            throw new BadInputException("cannot read " + f + ": " + AtomicFiles.describe(e));
+        }
+        return r;
+    }
+
+    private boolean hasRow(String variant, int seed, int block) {
+        synchronized (rows) {
+            for (ResultRow r : rows) {
+                if (r.variant().equals(variant) && r.seed() == seed && r.block() == block) {
+                    return true;
+                }
+            }
+            return false;
+        }
+    }
+
+    private void addRow(ResultRow row) {
+        synchronized (rows) {
+            if (stopAfterRows > 0 && newRows >= stopAfterRows) {
+                throw new IllegalStateException("stopped for a test");
+            }
+            newRows++;
+            rows.add(row);
+            List<ResultRow> s = sorted(rows);
+            AtomicFiles.writeText(out.resolve(RESULTS), w -> {
+                w.append(ResultRow.HEADER).append('\n');
+                for (ResultRow r : s) {
+                    w.append(r.csv()).append('\n');
+                }
+            });
+        }
+    }
+
+    /** Rows in a fixed order: references first, then variants in the order asked, by seed and block. */
+    private List<ResultRow> sorted(List<ResultRow> in) {
+        List<String> order = new ArrayList<>(List.of("rule", "random"));
+        for (Variant v : config.variants()) {
+            order.add(v.name());
+        }
+        List<ResultRow> s = new ArrayList<>(in);
+        s.sort(Comparator.comparingInt((ResultRow r) -> order.indexOf(r.variant()))
+                .thenComparingInt(ResultRow::seed).thenComparingInt(ResultRow::block));
+        return s;
+    }
+
+    private void advance(long units, String what) {
+        long done = unitsDone.addAndGet(units);
+        if (progress != null) {
+            progress.progress(what, unitsTotal == 0 ? 1 : (double) done / unitsTotal);
+        }
+    }
+
+    /** Where a job keeps its team between blocks (and, at the end, the last block's model). */
+    Path stateDir(String variant, int seed) {
+        return out.resolve("models").resolve(variant + "-seed" + (seed + 1));
+    }
+
+    /** One variant and seed (or one reference team and seed). */
+    private final class Job {
+        final String name;
+        final Variant variant;
+        final int seed;
+
+        Job(String name, Variant variant, int seed) {
+            this.name = name;
+            this.variant = variant;
+            this.seed = seed;
+        }
+
+        long runSeed() {
+            return Seeds.derive(config.seed(), Seeds.of(name), seed);
+        }
+
+        void run() {
+            if (variant == null) {
+                reference();
+                return;
+            }
+            TeamSheet home = TeamSheet.defaultHome();
+            TeamSheet away = TeamSheet.defaultAway();
+            Path state = stateDir(name, seed);
+            LearningTeam team = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
+                    ? ModelFolder.load(state, home) : new LearningTeam(variant, home, runSeed());
+            int t = config.trainPerBlock();
+            for (int block = 1; block <= config.blocks(); block++) {
+                boolean trained = team.matchesTrained() >= block * t;
+                if (trained && hasRow(name, seed + 1, block)) {
+                    advance(2L * t + config.evalMatches(), name);
+                    continue;
+                }
+                if (!trained) {
+                    while (team.matchesTrained() < block * t) {
+                        long s = Seeds.derive(config.seed(), Seeds.of("train"), Seeds.of(name), seed,
+                                team.matchesTrained());
+                        TrainingRun.trainOne(team, away, s, config.minutes());
+                        advance(2, String.format("%s seed %d: block %d/%d, training", name, seed + 1, block,
+                                config.blocks()));
+                    }
+                    ModelFolder.save(team, state);
+                }
+                final int b = block;
+                MatchSeries.Result r = MatchSeries.play(home, i -> team.policies(0, false), away, i -> lineup("rule", away),
+                        config.evalMatches(),
+                        i -> Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, b, i),
+                        config.minutes(), 1);
+                advance(config.evalMatches(), String.format("%s seed %d: block %d/%d, evaluated", name, seed + 1,
+                        block, config.blocks()));
+                addRow(new ResultRow(name, seed + 1, block, team.matchesTrained(), r.wins(), r.draws(), r.losses(),
+                        r.goalsFor(), r.goalsAgainst(), team.knowledge(), team.trainingSetSize(), team.mae(),
+                        team.agreement()));
+            }
+            if (seed == 0) {
+                keepReplay(team, home, away);
+            }
+        }
+
+        /**
+         * Records the first evaluation match of the last block again (same seed, same greedy
+         * team: the same match) with the outputs behind each choice, for the viewer.
+         */
+        void keepReplay(LearningTeam team, TeamSheet home, TeamSheet away) {
+            Path file = out.resolve("replays").resolve(name + ".qsr");
+            if (Files.exists(file)) {
+                return;
+            }
+            long s = Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, config.blocks(), 0);
+            Policy[] all = new Policy[Match.PLAYERS];
+            System.arraycopy(team.policies(0, true), 0, all, 0, Match.TEAM_SIZE);
+            System.arraycopy(lineup("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
+            Simulation sim = new Simulation(home, away, config.minutes(), s, all);
+            Recorder rec = Recorder.attach(sim, s);
+            sim.run();
+            rec.write(file);
+        }
+
+        void reference() {
+            if (hasRow(name, seed + 1, 0)) {
+                advance(config.evalMatches(), name);
+                return;
+            }
+            TeamSheet home = TeamSheet.defaultHome();
+            TeamSheet away = TeamSheet.defaultAway();
+            MatchSeries.Result r = MatchSeries.play(home, i -> lineup(name, home), away, i -> lineup("rule", away),
+                    config.evalMatches(), i -> Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, 0, i),
+                    config.minutes(), 1);
+            advance(config.evalMatches(), "reference " + name);
+            addRow(new ResultRow(name, seed + 1, 0, 0, r.wins(), r.draws(), r.losses(), r.goalsFor(), r.goalsAgainst(),
+                    0, 0, Double.NaN, Double.NaN));
+        }
+    }
+
+    /** A rule or random side, the keeper always by the rules. */
+    static Policy[] lineup(String word, TeamSheet sheet) {
+        Policy[] p = new Policy[Match.TEAM_SIZE];
+        Policy outfield = word.equals("rule") ? new RulePolicy() : new RandomPolicy();
+        Policy keeper = new RulePolicy();
+        for (int k = 0; k < Match.TEAM_SIZE; k++) {
+            p[k] = sheet.players().get(k).role() == Role.GK ? keeper : outfield;
+        }
+        return p;
+    }
+}

@@ -1,0 +1,163 @@
+package qsoccer.experiment;
+
+import java.nio.file.Path;
+import java.util.ArrayList;
+import java.util.List;
+import java.util.Locale;
+
+import qsoccer.io.AtomicFiles;
+
+/**
+ * The experiment's summary table (summary.md and the final table on stdout): per variant at the
+ * last block, the win/draw/loss rates with 95 % Wilson intervals pooled over seeds, the goal
+ * difference per match with a t interval over seeds, the knowledge, and a sentence on whether
+ * the thesis's ordering holds in this run.
+ */
+public final class Summary {
+    private Summary() {}
+
+    /** One variant's line. */
+    record Line(String variant, int matches, Stats.Interval win, Stats.Interval draw, Stats.Interval loss,
+                Stats.Interval goalDiff, double knowledge, double meanGoalDiffOverBlocks, double meanPointsOverBlocks) {
+    }
+
+    static List<Line> lines(List<ResultRow> rows, List<String> names) {
+        List<Line> out = new ArrayList<>();
+        for (String v : names) {
+            int last = rows.stream().filter(r -> r.variant().equals(v)).mapToInt(ResultRow::block).max().orElse(-1);
+            if (last < 0) {
+                continue;
+            }
+            List<ResultRow> at = rows.stream().filter(r -> r.variant().equals(v) && r.block() == last).toList();
+            int w = 0;
+            int d = 0;
+            int l = 0;
+            double[] gd = new double[at.size()];
+            double know = 0;
+            for (int i = 0; i < at.size(); i++) {
+                ResultRow r = at.get(i);
+                w += r.wins();
+                d += r.draws();
+                l += r.losses();
+                gd[i] = (double) (r.goalsFor() - r.goalsAgainst()) / Math.max(1, r.matches());
+                know += r.knowledge();
+            }
+            int n = w + d + l;
+            List<ResultRow> all = rows.stream().filter(r -> r.variant().equals(v)).toList();
+            double gdAll = all.stream().mapToDouble(r -> (double) (r.goalsFor() - r.goalsAgainst()) / Math.max(1, r.matches()))
+                    .average().orElse(Double.NaN);
+            double pointsAll = all.stream().mapToDouble(Summary::score).average().orElse(Double.NaN);
+            out.add(new Line(v, n, Stats.wilson(w, n), Stats.wilson(d, n), Stats.wilson(l, n), Stats.meanInterval(gd),
+                    know / at.size(), gdAll, pointsAll));
+        }
+        return out;
+    }
+
+    /**
+     * The share of the points available that a row's team took (a win 1, a draw 1/2): less noisy
+     * than the win rate alone when wins are rare.
+     */
+    static double score(ResultRow r) {
+        return r.matches() == 0 ? 0 : (r.wins() + 0.5 * r.draws()) / r.matches();
+    }
+
+    /** The markdown table and verdict. */
+    public static String markdown(List<ResultRow> rows, List<String> variants, ExperimentConfig c) {
+        List<String> names = new ArrayList<>(variants);
+        names.add("rule");
+        names.add("random");
+        List<Line> ls = lines(rows, names);
+        StringBuilder sb = new StringBuilder();
+        sb.append("# qsoccer experiment summary\n\n");
+        sb.append(String.format(Locale.ROOT, "%d seeds, %d blocks of %d training matches, %d evaluation matches after each "
+                + "block, %s-minute matches, run seed %d. Each team plays the rule-based team; `rule` and `random` are "
+                + "the reference teams (no learning).%n%n", c.seeds(), c.blocks(), c.trainPerBlock(), c.evalMatches(),
+                trim(c.minutes()), c.seed()));
+        sb.append("At the last block (95 % intervals: Wilson for rates pooled over seeds, t over seeds for goal difference):\n\n");
+        sb.append("| team | matches | win | draw | loss | goal difference / match | knowledge |\n");
+        sb.append("|---|---|---|---|---|---|---|\n");
+        for (Line l : ls) {
+            sb.append(String.format(Locale.ROOT, "| %s | %d | %s | %s | %s | %+.2f [%+.2f, %+.2f] | %s |%n", l.variant(),
+                    l.matches(), rate(l.win()), rate(l.draw()), rate(l.loss()), l.goalDiff().mean(), l.goalDiff().low(),
+                    l.goalDiff().high(), l.variant().equals("rule") || l.variant().equals("random") ? "-"
+                            : String.format(Locale.ROOT, "%,.0f", l.knowledge())));
+        }
+        sb.append('\n').append(verdict(ls)).append('\n');
+        return sb.toString();
+    }
+
+    /** The plain-text table for stdout. */
+    public static String table(List<ResultRow> rows, List<String> variants) {
+        List<String> names = new ArrayList<>(variants);
+        names.add("rule");
+        names.add("random");
+        StringBuilder sb = new StringBuilder();
+        sb.append(String.format(Locale.ROOT, "%-22s %7s %6s %6s %6s %8s %10s%n", "team", "matches", "win", "draw", "loss",
+                "GD/match", "knowledge"));
+        for (Line l : lines(rows, names)) {
+            sb.append(String.format(Locale.ROOT, "%-22s %7d %5.1f%% %5.1f%% %5.1f%% %+8.2f %10.0f%n", l.variant(), l.matches(),
+                    100 * l.win().mean(), 100 * l.draw().mean(), 100 * l.loss().mean(), l.goalDiff().mean(), l.knowledge()));
+        }
+        return sb.toString();
+    }
+
+    /**
+     * Whether the thesis's claim holds here: the proposed technique learns to beat the rule team
+     * faster than decomposition alone or transfer alone (judged on the share of points taken over
+     * all blocks, a win 1 and a draw 1/2, the area under the learning curve; the goal difference
+     * breaks a tie) and gathers more knowledge.
+     */
+    static String verdict(List<Line> ls) {
+        Line p = find(ls, "proposed");
+        Line d = find(ls, "decomposition");
+        Line t = find(ls, "transfer");
+        if (p == null || d == null || t == null) {
+            return "The thesis's ordering (proposed ahead of decomposition and of transfer) needs those three variants; "
+                    + "this run did not include all of them.";
+        }
+        boolean faster = better(p, d) && better(p, t);
+        boolean moreKnowledge = p.knowledge() > d.knowledge() && p.knowledge() > t.knowledge();
+        String figures = String.format(Locale.ROOT,
+                "share of points over the blocks (win 1, draw 1/2) %.1f %% (proposed) vs %.1f %% (decomposition) and %.1f %% (transfer); "
+                        + "mean goal difference per match %+.2f vs %+.2f and %+.2f; knowledge at the end %,.0f vs %,.0f and %,.0f",
+                100 * p.meanPointsOverBlocks(), 100 * d.meanPointsOverBlocks(), 100 * t.meanPointsOverBlocks(),
+                p.meanGoalDiffOverBlocks(), d.meanGoalDiffOverBlocks(), t.meanGoalDiffOverBlocks(), p.knowledge(),
+                d.knowledge(), t.knowledge());
+        String head;
+        if (faster && moreKnowledge) {
+            head = "In this run the thesis's ordering holds: the proposed technique learned faster than decomposition "
+                    + "alone and transfer alone, and gathered more knowledge";
+        } else if (faster) {
+            head = "In this run the proposed technique learned faster than decomposition alone and transfer alone, "
+                    + "but did not gather the most knowledge";
+        } else {
+            head = "In this run the thesis's ordering does not hold: the proposed technique did not learn faster than "
+                    + "both decomposition alone and transfer alone";
+        }
+        return head + " (" + figures + ").";
+    }
+
+    private static boolean better(Line a, Line b) {
+        if (a.meanPointsOverBlocks() != b.meanPointsOverBlocks()) {
+            return a.meanPointsOverBlocks() > b.meanPointsOverBlocks();
+        }
+        return a.meanGoalDiffOverBlocks() > b.meanGoalDiffOverBlocks();
+    }
+
+    private static Line find(List<Line> ls, String name) {
+        return ls.stream().filter(l -> l.variant().equals(name)).findFirst().orElse(null);
+    }
+
+    private static String rate(Stats.Interval i) {
+        return String.format(Locale.ROOT, "%.1f %% [%.1f, %.1f]", 100 * i.mean(), 100 * i.low(), 100 * i.high());
+    }
+
+    private static String trim(double d) {
+        return d == Math.rint(d) ? Long.toString((long) d) : Double.toString(d);
+    }
+
+    /** Writes summary.md atomically. */
+    public static void write(Path file, String markdown) {
+        AtomicFiles.writeText(file, w -> w.append(markdown));
+    }
+}

@@ -1,0 +1,41 @@
+package qsoccer.learn;
+
+import qsoccer.knowledge.ExperienceLog;
+import qsoccer.knowledge.QTable;
+import qsoccer.match.Role;
+import qsoccer.nn.Network;
+import qsoccer.nn.TrainingReport;
+
+/** One learning outfield player: his experience (the averaged Q table), his decision chain and his network. */
+public final class Learner {
+    /** Place in the team sheet (0-10). */
+    public final int slot;
+    /** Shirt number, which names his model files. */
+    public final int number;
+    public final Role role;
+    final ExperienceLog log = new ExperienceLog();
+    QTable table = new QTable();
+    Network network;
+    TrainingReport lastReport;
+
+    Learner(int slot, int number, Role role) {
+        this.slot = slot;
+        this.number = number;
+        this.role = role;
+    }
+
+    /** His experience. */
+    public QTable table() {
+        return table;
+    }
+
+    /** His network, or null when the variant has none or it is not trained yet. */
+    public Network network() {
+        return network;
+    }
+
+    /** The report of his network's last training, or null. */
+    public TrainingReport lastReport() {
+        return lastReport;
+    }
+}

@@ -1,0 +1,302 @@
+package qsoccer.learn;
+
+import java.util.ArrayList;
+import java.util.List;
+import java.util.SplittableRandom;
+
+import qsoccer.action.Action;
+import qsoccer.knowledge.QTable;
+import qsoccer.knowledge.TrainingSet;
+import qsoccer.match.Match;
+import qsoccer.match.PlayerSheet;
+import qsoccer.match.Role;
+import qsoccer.match.TeamSheet;
+import qsoccer.nn.Network;
+import qsoccer.nn.Trainer;
+import qsoccer.nn.TrainingReport;
+import qsoccer.perception.Inputs;
+import qsoccer.policy.ExplorePolicy;
+import qsoccer.policy.NetworkPolicy;
+import qsoccer.policy.Policy;
+import qsoccer.policy.RandomPolicy;
+import qsoccer.policy.RulePolicy;
+import qsoccer.policy.TablePolicy;
+import qsoccer.sim.Seeds;
+
+/**
+ * A learning team: ten outfield learners (the keeper plays by the rules) with their experience and
+ * networks, and what happens between matches: knowledge transfer, the training-set filter and the
+ * network's offline training (thesis 4.2, 5.2, 5.3).
+ */
+public final class LearningTeam {
+    /** Discount of the reward propagated back along a learner's chain of decisions. */
+    public static final double GAMMA = 0.9;
+    /** Network size (thesis 5.3). */
+    public static final int HIDDEN = 35;
+    /**
+     * Epoch cap of each retraining after a match. Training continues from the previous weights,
+     * so a few dozen epochs suffice; the plateau rule usually stops it earlier.
+     */
+    public static final int RETRAIN_EPOCHS = 60;
+    /**
+     * Back-propagation steps (examples times epochs) one network may take per retraining: the
+     * epoch cap shrinks as the training set grows (at least one epoch), so that retraining after
+     * every match stays affordable as knowledge accumulates. The stop rule still applies first.
+     */
+    public static final long RETRAIN_BUDGET = 40_000;
+
+    private final Variant variant;
+    private final TeamSheet sheet;
+    private final long seed;
+    private final Learner[] bySlot = new Learner[Match.TEAM_SIZE];
+    private final List<Learner> learners = new ArrayList<>();
+    /** With transfer: each role's merged data as of the last match (the learners' common start). */
+    private final QTable[] roleBase = new QTable[Role.values().length];
+    private int matchesTrained;
+    private double lastMae = Double.NaN;
+    private double lastAgreement = Double.NaN;
+    private int lastTrainingExamples;
+    private long lastTrainNanos;
+
+    /** A team that knows nothing yet. */
+    public LearningTeam(Variant variant, TeamSheet sheet, long seed) {
+        this.variant = variant;
+        this.sheet = sheet;
+        this.seed = seed;
+        for (int r = 0; r < roleBase.length; r++) {
+            roleBase[r] = new QTable();
+        }
+        for (int k = 0; k < Match.TEAM_SIZE; k++) {
+            PlayerSheet ps = sheet.players().get(k);
+            if (ps.role() != Role.GK) {
+                Learner l = new Learner(k, ps.number(), ps.role());
+                bySlot[k] = l;
+                learners.add(l);
+            }
+        }
+    }
+
+    public Variant variant() {
+        return variant;
+    }
+
+    public TeamSheet sheet() {
+        return sheet;
+    }
+
+    public long seed() {
+        return seed;
+    }
+
+    /** Training matches played so far. */
+    public int matchesTrained() {
+        return matchesTrained;
+    }
+
+    void setMatchesTrained(int n) {
+        matchesTrained = n;
+    }
+
+    /** The learners in sheet order. */
+    public List<Learner> learners() {
+        return learners;
+    }
+
+    /** The learner in a sheet slot, or null for the keeper. */
+    public Learner learner(int slot) {
+        return bySlot[slot];
+    }
+
+    /**
+     * The 11 policies of this team for one match, in sheet order: the rule keeper, and each
+     * learner's brain (his network when the variant has one and it is trained, else greedy on his
+     * table; an untrained network learner acts at random), wrapped in exploration when
+     * {@code epsilon} is above 0. Each call builds fresh policies (networks are copied), so
+     * matches on different threads share nothing mutable except the tables being learned.
+     */
+    public Policy[] policies(double epsilon, boolean explain) {
+        Policy[] p = new Policy[Match.TEAM_SIZE];
+        Policy keeper = new RulePolicy();
+        for (int k = 0; k < Match.TEAM_SIZE; k++) {
+            Learner l = bySlot[k];
+            if (l == null) {
+                p[k] = keeper;
+                continue;
+            }
+            Policy brain;
+            if (variant.network()) {
+                brain = l.network == null ? new RandomPolicy() : new NetworkPolicy(l.network.copy(), explain);
+            } else {
+                brain = new TablePolicy(l.table);
+            }
+            p[k] = epsilon > 0 ? new ExplorePolicy(brain, epsilon) : brain;
+        }
+        return p;
+    }
+
+    /**
+     * After a training match: with transfer, same-role learners merge their experience and each
+     * continues from the merged data; then, with the network switch, the training set is filtered
+     * (per role with transfer, per player without) and each network is retrained offline.
+     */
+    public void afterMatch() {
+        for (Learner l : learners) {
+            l.log.clear();
+        }
+        if (variant.transfer()) {
+            for (Role r : new Role[] {Role.DEF, Role.MID, Role.ATT}) {
+                shareRole(r);
+            }
+        }
+        matchesTrained++;
+        if (variant.network()) {
+            retrainNetworks();
+        }
+    }
+
+    /**
+     * Knowledge transfer within a role. Every learner of the role started the match from the
+     * same merged data (the role's base); what each added is his own experience of this match.
+     * The experiences are merged as the thesis says (frequencies add, average rewards combine
+     * weighted by frequency) onto the base, and each learner continues from the result. Merging
+     * the whole tables instead would count the shared base once per learner, every match.
+     */
+    private void shareRole(Role r) {
+        QTable base = roleBase[r.ordinal()];
+        QTable merged = base.copy();
+        for (Learner l : learners) {
+            if (l.role != r) {
+                continue;
+            }
+            l.table.forEach((in, a, f, q) -> {
+                int vb = base.visits(in, a);
+                int dv = f - vb;
+                if (dv <= 0) {
+                    return;
+                }
+                double sumNew = f * q - vb * (vb == 0 ? 0 : base.q(in, a));
+                int vm = merged.visits(in, a);
+                double qm = vm == 0 ? 0 : merged.q(in, a);
+                merged.put(in, a, vm + dv, (vm * qm + sumNew) / (vm + dv));
+            });
+        }
+        roleBase[r.ordinal()] = merged;
+        for (Learner l : learners) {
+            if (l.role == r) {
+                l.table.assign(merged);
+            }
+        }
+    }
+
+    private void retrainNetworks() {
+        long t0 = System.nanoTime();
+        double maeSum = 0;
+        double agreeSum = 0;
+        int examples = 0;
+        List<Learner> done = new ArrayList<>();
+        for (Learner l : learners) {
+            Learner twin = null;
+            if (variant.transfer()) {
+                // Same-role learners hold the same merged data: train once, copy to the others.
+                for (Learner d : done) {
+                    if (d.role == l.role) {
+                        twin = d;
+                    }
+                }
+            }
+            if (twin != null) {
+                l.network = twin.network == null ? null : twin.network.copy();
+                l.lastReport = twin.lastReport;
+                done.add(l);
+                continue;
+            }
+            TrainingSet set = TrainingSet.build(l.table);
+            if (set.size() == 0) {
+                done.add(l);
+                continue;
+            }
+            if (l.network == null) {
+                l.network = new Network(Inputs.COUNT, HIDDEN, Action.COUNT,
+                        new SplittableRandom(Seeds.derive(seed, Seeds.of("network-init"), l.slot)));
+            }
+            long[] in = set.inputs();
+            int[] actions = set.actions();
+            int[] targets = new int[in.length];
+            int[] masks = new int[in.length];
+            for (int e = 0; e < in.length; e++) {
+                targets[e] = actions[e] - 1;
+                masks[e] = Action.legalMask(Inputs.get(in[e], Inputs.I_HAVE_BALL));
+            }
+            SplittableRandom rng = new SplittableRandom(Seeds.derive(seed, Seeds.of("network-train"),
+                    matchesTrained, l.slot));
+            int epochs = (int) Math.max(1, Math.min(RETRAIN_EPOCHS, RETRAIN_BUDGET / in.length));
+            TrainingReport r = Trainer.defaults().withMaxEpochs(epochs).train(l.network, in, targets, masks, rng);
+            l.lastReport = r;
+            maeSum += r.mae() * in.length;
+            agreeSum += r.agreement() * in.length;
+            examples += in.length;
+            done.add(l);
+        }
+        lastMae = examples == 0 ? Double.NaN : maeSum / examples;
+        lastAgreement = examples == 0 ? Double.NaN : agreeSum / examples;
+        lastTrainingExamples = examples;
+        lastTrainNanos = System.nanoTime() - t0;
+    }
+
+    /** Knowledge: distinct (inputs, action) data the team holds, over all its learners. */
+    public int knowledge() {
+        return union().size();
+    }
+
+    /** Training-set size: distinct input vectors the team holds, the size of a team-wide filter. */
+    public int trainingSetSize() {
+        return union().states();
+    }
+
+    private QTable union() {
+        QTable u = new QTable();
+        for (Learner l : learners) {
+            l.table.forEach((in, a, f, q) -> {
+                if (u.visits(in, a) == 0) {
+                    u.put(in, a, 1, 0);
+                }
+            });
+        }
+        return u;
+    }
+
+    /** Mean absolute error of the last retraining, weighted by examples (NaN without a network). */
+    public double mae() {
+        return lastMae;
+    }
+
+    /** Training-set agreement of the last retraining, weighted by examples (NaN without a network). */
+    public double agreement() {
+        return lastAgreement;
+    }
+
+    /** Examples in the last retraining (distinct training sets added up). */
+    public int lastTrainingExamples() {
+        return lastTrainingExamples;
+    }
+
+    /** Wall time of the last retraining (filter and networks), nanoseconds. */
+    public long lastTrainNanos() {
+        return lastTrainNanos;
+    }
+
+    /** After loading a model with transfer: each role's common start is its learners' (merged) data. */
+    void restoreRoleBases() {
+        if (!variant.transfer()) {
+            return;
+        }
+        for (Learner l : learners) {
+            roleBase[l.role.ordinal()] = l.table.copy();
+        }
+    }
+
+    void restoreMetrics(double mae, double agreement) {
+        lastMae = mae;
+        lastAgreement = agreement;
+    }
+}

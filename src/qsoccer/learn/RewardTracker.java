@@ -1,0 +1,170 @@
+package qsoccer.learn;
+
+import qsoccer.match.Formation;
+import qsoccer.match.Match;
+import qsoccer.match.MatchEvent;
+import qsoccer.match.MatchListener;
+import qsoccer.match.Player;
+import qsoccer.match.Side;
+import qsoccer.perception.Zones;
+import qsoccer.policy.Decision;
+import qsoccer.policy.Policy;
+import qsoccer.sim.DecisionListener;
+import qsoccer.sim.Simulation;
+import qsoccer.sim.TickListener;
+
+/**
+ * The training loop's ears on a match: logs each learner's decisions, recognises the reward
+ * events of the match (from its event stream and, for the ball carried into the box and the right
+ * zone, from the positions each step), asks the reward scheme what they are worth, and has the
+ * reward propagated back along the learner's chain of decisions.
+ */
+public final class RewardTracker implements DecisionListener, MatchListener, TickListener {
+    /** A learner is in his zone within this distance of his formation position ... */
+    public static final double ZONE_ENTER = 8.0;
+    /** ... and leaves it beyond this one (hysteresis, so a player on the edge is not paid twice). */
+    public static final double ZONE_LEAVE = 12.0;
+
+    private final LearningTeam team;
+    private final Side side;
+    private final RewardScheme scheme;
+    private final Match match;
+    private final boolean[] inBox = new boolean[Match.TEAM_SIZE];
+    private final boolean[] inZone = new boolean[Match.TEAM_SIZE];
+    private int lastController = -1;
+    private long rewardsGiven;
+
+    /** Tracks the learners of {@code team}, playing on {@code side} of {@code sim}. */
+    public RewardTracker(LearningTeam team, Side side, Simulation sim) {
+        this.team = team;
+        this.side = side;
+        this.scheme = RewardScheme.of(team.variant());
+        this.match = sim.match();
+        sim.addDecisionListener(this);
+        sim.addMatchListener(this);
+        sim.addTickListener(this);
+    }
+
+    /** Reward events that reached a learner. */
+    public long rewardsGiven() {
+        return rewardsGiven;
+    }
+
+    private Learner learnerOf(int playerIndex) {
+        if (playerIndex < 0) {
+            return null;
+        }
+        Player p = match.player(playerIndex);
+        return p.side == side ? team.learner(p.slot) : null;
+    }
+
+    @Override
+    public void onDecision(Player p, Decision d, int action, Policy policy) {
+        Learner l = learnerOf(p.index);
+        if (l != null) {
+            l.log.record(d.inputs, action, d.time);
+        }
+    }
+
+    private void give(Learner l, boolean teamHasBall, RewardEvent e) {
+        double r = scheme.reward(l.role, teamHasBall, e);
+        if (!Double.isNaN(r)) {
+            l.log.reward(r, l.table, LearningTeam.GAMMA);
+            rewardsGiven++;
+        }
+    }
+
+    private void giveAll(boolean teamHasBall, RewardEvent e) {
+        for (Learner l : team.learners()) {
+            give(l, teamHasBall, e);
+        }
+    }
+
+    @Override
+    public void onEvent(MatchEvent e) {
+        switch (e.type()) {
+            case CONTROL -> {
+                int prev = lastController;
+                lastController = e.player();
+                if (prev < 0 || prev == e.player()) {
+                    return;
+                }
+                Side prevSide = match.player(prev).side;
+                if (prevSide == e.side()) {
+                    return;
+                }
+                // The ball changed sides: the last holder lost it, the new one won it.
+                Learner lost = learnerOf(prev);
+                if (lost != null) {
+                    give(lost, true, RewardEvent.LOST_BALL);
+                }
+                Learner won = learnerOf(e.player());
+                if (won != null) {
+                    give(won, false, RewardEvent.WON_BALL);
+                }
+            }
+            case PASS_COMPLETED -> {
+                Learner passer = learnerOf(e.player());
+                if (passer != null) {
+                    give(passer, true, RewardEvent.PASS_COMPLETED);
+                    Player receiver = match.player(e.other());
+                    if (Zones.inOpponentPenaltyArea(receiver.ownX(), receiver.ownY())) {
+                        give(passer, true, RewardEvent.BALL_INTO_BOX);
+                    }
+                }
+            }
+            case GOAL -> {
+                Learner scorer = learnerOf(e.player());
+                if (scorer != null) {
+                    give(scorer, true, e.side() == side ? RewardEvent.SCORE : RewardEvent.OWN_GOAL);
+                }
+                giveAll(e.side() == side, e.side() == side ? RewardEvent.TEAM_SCORED : RewardEvent.TEAM_CONCEDED);
+                lastController = -1;
+            }
+            case KICK_OFF -> lastController = -1;
+            case FULL_TIME -> {
+                if (match.goals(side) > match.goals(side.opponent())) {
+                    giveAll(true, RewardEvent.TEAM_WIN);
+                }
+            }
+            default -> {
+            }
+        }
+    }
+
+    @Override
+    public void afterTick(Simulation sim) {
+        int first = Match.first(side);
+        int controller = match.controller();
+        boolean teamHasBall = match.lastControl() == side;
+        Formation f = match.formation(side);
+        int sign = side.attackSign();
+        double bx = sign * match.ball().x;
+        double by = sign * match.ball().y;
+        for (int k = 0; k < Match.TEAM_SIZE; k++) {
+            Learner l = team.learner(k);
+            if (l == null) {
+                continue;
+            }
+            Player p = match.player(first + k);
+            double ox = p.ownX();
+            double oy = p.ownY();
+            boolean box = controller == p.index && Zones.inOpponentPenaltyArea(ox, oy);
+            if (box && !inBox[k]) {
+                give(l, true, RewardEvent.BALL_INTO_BOX);
+            }
+            inBox[k] = box;
+            double dx = ox - f.homeX(k, bx, by);
+            double dy = oy - f.homeY(k, bx, by);
+            double d2 = dx * dx + dy * dy;
+            if (!inZone[k] && d2 <= ZONE_ENTER * ZONE_ENTER) {
+                inZone[k] = true;
+                if (!teamHasBall) {
+                    give(l, false, RewardEvent.RIGHT_ZONE);
+                }
+            } else if (inZone[k] && d2 > ZONE_LEAVE * ZONE_LEAVE) {
+                inZone[k] = false;
+            }
+        }
+    }
+}

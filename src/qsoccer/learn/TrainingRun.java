@@ -1,0 +1,42 @@
+package qsoccer.learn;
+
+import qsoccer.match.Match;
+import qsoccer.match.Side;
+import qsoccer.match.TeamSheet;
+import qsoccer.policy.ExplorePolicy;
+import qsoccer.policy.Policy;
+import qsoccer.policy.RulePolicy;
+import qsoccer.sim.Simulation;
+
+/** Plays a learning team's training matches against the rule-based team, one after another. */
+public final class TrainingRun {
+    private TrainingRun() {}
+
+    /** What one training match did. */
+    public record MatchReport(int goalsFor, int goalsAgainst, long decisions, long rewards, long simNanos,
+                              long learnNanos) {
+    }
+
+    /**
+     * One training match: the team (home, exploring) against the rule team (away) on {@code seed},
+     * learning as it plays, then the between-match work (transfer, filter, networks).
+     */
+    public static MatchReport trainOne(LearningTeam team, TeamSheet opponentSheet, long seed, double minutes) {
+        double eps = ExplorePolicy.scheduledEpsilon(team.matchesTrained());
+        Policy[] all = new Policy[Match.PLAYERS];
+        System.arraycopy(team.policies(eps, false), 0, all, 0, Match.TEAM_SIZE);
+        Policy rule = new RulePolicy();
+        for (int i = Match.TEAM_SIZE; i < Match.PLAYERS; i++) {
+            all[i] = rule;
+        }
+        Simulation sim = new Simulation(team.sheet(), opponentSheet, minutes, seed, all);
+        RewardTracker tracker = new RewardTracker(team, Side.HOME, sim);
+        long t0 = System.nanoTime();
+        sim.run();
+        long t1 = System.nanoTime();
+        team.afterMatch();
+        long t2 = System.nanoTime();
+        return new MatchReport(sim.match().goals(Side.HOME), sim.match().goals(Side.AWAY), sim.decisionCount(),
+                tracker.rewardsGiven(), t1 - t0, t2 - t1);
+    }
+}

@@ -1,0 +1,45 @@
+package qsoccer.policy;
+
+/**
+ * Epsilon-greedy exploration for training: with probability epsilon a uniformly random legal
+ * action, otherwise the wrapped policy's choice.
+ */
+public final class ExplorePolicy implements Policy {
+    private final Policy base;
+    private final double epsilon;
+
+    public ExplorePolicy(Policy base, double epsilon) {
+        if (!(epsilon >= 0 && epsilon <= 1)) {
+            throw new IllegalArgumentException("epsilon must be in [0, 1]: " + epsilon);
+        }
+        this.base = base;
+        this.epsilon = epsilon;
+    }
+
+    /**
+     * The exploration rate after {@code matchesTrained} training matches: all random at first
+     * (the thesis's untrained agents "choose every action at random"), halved after 5 matches,
+     * and never below 0.1 so that learning goes on finding new states.
+     */
+    public static double scheduledEpsilon(int matchesTrained) {
+        return Math.max(0.1, 1.0 / (1.0 + matchesTrained / 5.0));
+    }
+
+    public double epsilon() {
+        return epsilon;
+    }
+
+    @Override
+    public int choose(Decision d) {
+        if (d.rng.nextDouble() < epsilon) {
+            d.hasScores = false;
+            return RandomPolicy.pickUniform(d.legalMask, d.rng.nextInt(Integer.bitCount(d.legalMask)));
+        }
+        return base.choose(d);
+    }
+
+    @Override
+    public String name() {
+        return "explore-" + base.name();
+    }
+}

@@ -1,0 +1,86 @@
+package qsoccer.view;
+
+import java.awt.Color;
+import java.awt.Dimension;
+import java.awt.Graphics;
+import java.awt.Graphics2D;
+import java.awt.Polygon;
+import java.awt.RenderingHints;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
+
+import javax.swing.JComponent;
+
+import qsoccer.match.MatchEvent;
+import qsoccer.replay.FrameSource;
+
+/**
+ * The timeline: the whole match's length, the part recorded so far, half time, a mark in the
+ * scorer's colour at every goal, and the current time; click or drag to seek.
+ */
+final class TimelineBar extends JComponent {
+    private static final long serialVersionUID = 1L;
+    private static final int PAD = 12;
+
+    private final transient Playback playback;
+
+    TimelineBar(Playback playback) {
+        this.playback = playback;
+        setPreferredSize(new Dimension(600, 30));
+        MouseAdapter seek = new MouseAdapter() {
+            @Override
+            public void mousePressed(MouseEvent e) {
+                seekTo(e.getX());
+            }
+
+            @Override
+            public void mouseDragged(MouseEvent e) {
+                seekTo(e.getX());
+            }
+        };
+        addMouseListener(seek);
+        addMouseMotionListener(seek);
+        setToolTipText("click or drag to seek; marks are goals");
+    }
+
+    private void seekTo(int px) {
+        double len = playback.source().info().length();
+        double t = (px - PAD) / (double) Math.max(1, getWidth() - 2 * PAD) * len;
+        playback.seek(t);
+        getTopLevelAncestor().repaint();
+    }
+
+    private double x(double t) {
+        return PAD + t / playback.source().info().length() * (getWidth() - 2 * PAD);
+    }
+
+    @Override
+    protected void paintComponent(Graphics g0) {
+        Graphics2D g = (Graphics2D) g0;
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        FrameSource src = playback.source();
+        int w = getWidth();
+        int h = getHeight();
+        g.setColor(Palette.SCOREBOARD);
+        g.fillRect(0, 0, w, h);
+        int mid = h / 2;
+        g.setColor(new Color(0x44, 0x4c, 0x46));
+        g.fillRoundRect(PAD, mid - 3, w - 2 * PAD, 6, 6, 6);
+        g.setColor(new Color(0x7a, 0x86, 0x7c));
+        int recorded = (int) x(src.lastTime());
+        g.fillRoundRect(PAD, mid - 3, Math.max(0, recorded - PAD), 6, 6, 6);
+        g.setColor(Palette.DIM_TEXT);
+        int half = (int) x(src.info().halfLength());
+        g.drawLine(half, mid - 8, half, mid + 8);
+        for (MatchEvent e : playback.goals()) {
+            int gx = (int) Math.round(x(e.time()));
+            g.setColor(Palette.team(e.side()));
+            g.fillPolygon(new Polygon(new int[] {gx - 5, gx + 5, gx}, new int[] {mid - 13, mid - 13, mid - 4}, 3));
+        }
+        int cx = (int) Math.round(x(playback.time()));
+        g.setColor(Palette.SELECTION);
+        g.fillOval(cx - 6, mid - 6, 12, 12);
+        g.setColor(Color.BLACK);
+        g.drawOval(cx - 6, mid - 6, 12, 12);
+    }
+}

@@ -1,0 +1,133 @@
+package qsoccer.cli;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.charset.StandardCharsets;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+/** train, evaluate, match with a model, and experiment: their output and their refusals. */
+class LearningCommandsTest {
+    @TempDir
+    Path tmp;
+
+    @Test
+    void trainEvaluateAndPlayAModel() throws IOException {
+        Path m = tmp.resolve("m");
+        CliRunner t = CliRunner.run("train", "--variant", "proposed", "--matches", "2", "--minutes", "0.5",
+                "--model", m.toString(), "--quiet");
+        assertEquals(0, t.code, t.err);
+        assertTrue(t.out.contains("trained proposed for 2 matches"), t.out);
+        String manifest = Files.readString(m.resolve("manifest.properties"));
+        assertTrue(manifest.contains("matches_trained=2"), manifest);
+        assertTrue(manifest.contains("mae=0."), manifest);
+        assertTrue(manifest.contains("agreement="), manifest);
+        assertTrue(Files.isRegularFile(m.resolve("experience-9.csv")));
+        assertTrue(Files.isRegularFile(m.resolve("network-9.txt")));
+
+        CliRunner e = CliRunner.run("evaluate", "--model", m.toString(), "--matches", "3", "--minutes", "0.5");
+        assertEquals(0, e.code, e.err);
+        List<String> lines = e.out.lines().toList();
+        assertTrue(lines.get(lines.size() - 1).matches("wins \\d+ draws \\d+ losses \\d+ goals_for \\d+ goals_against \\d+"),
+                e.out);
+        // Threads do not change the result.
+        CliRunner e1 = CliRunner.run("evaluate", "--model", m.toString(), "--matches", "3", "--minutes", "0.5",
+                "--threads", "1");
+        assertEquals(e.out, e1.out);
+
+        CliRunner match = CliRunner.run("match", "--home", m.toString(), "--away", "rule", "--minutes", "0.5");
+        assertEquals(0, match.code, match.err);
+
+        // Training on continues from the model.
+        CliRunner more = CliRunner.run("train", "--variant", "proposed", "--matches", "1", "--minutes", "0.5",
+                "--model", m.toString(), "--quiet");
+        assertEquals(0, more.code, more.err);
+        assertTrue(Files.readString(m.resolve("manifest.properties")).contains("matches_trained=3"));
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "1",
+                "--model", m.toString()), "proposed");
+    }
+
+    @Test
+    void evaluatePolicies() {
+        CliRunner r = CliRunner.run("evaluate", "--policy", "random", "--matches", "2", "--minutes", "0.5");
+        assertEquals(0, r.code, r.err);
+        assertTrue(r.out.startsWith("wins "), r.out);
+    }
+
+    @Test
+    void badModelsAreOneLine() throws IOException {
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", tmp.resolve("none").toString()), "none");
+        Path empty = Files.createDirectories(tmp.resolve("empty"));
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", empty.toString()), "manifest.properties");
+        Path m = tmp.resolve("m");
+        assertEquals(0, CliRunner.run("train", "--variant", "proposed", "--matches", "1", "--minutes", "0.25",
+                "--model", m.toString(), "--quiet").code);
+        // A truncated experience file.
+        Path exp = m.resolve("experience-9.csv");
+        String text = Files.readString(exp);
+        Files.writeString(exp, text.substring(0, text.length() / 2 + 7));
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", m.toString()), "experience-9.csv");
+        Files.writeString(exp, text);
+        // A hand-edited network file, one of other dimensions, and a newer format version.
+        Path net = m.resolve("network-9.txt");
+        List<String> lines = Files.readAllLines(net, StandardCharsets.UTF_8);
+        Files.write(net, List.of(lines.get(0), lines.get(1)));
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", m.toString()), "network-9.txt");
+        List<String> other = new java.util.ArrayList<>(lines);
+        other.set(0, "qsoccer-network 1 35 20 28");
+        Files.write(net, other);
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", m.toString()), "network-9.txt");
+        other.set(0, "qsoccer-network 9 35 35 28");
+        Files.write(net, other);
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", m.toString()), "network-9.txt");
+        Files.write(net, lines);
+        Path manifest = m.resolve("manifest.properties");
+        String mf = Files.readString(manifest);
+        Files.writeString(manifest, mf.replace("format_version=1", "format_version=7"));
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", m.toString()), "newer");
+    }
+
+    @Test
+    void badArguments() throws IOException {
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "best", "--model", "x"), "--variant");
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--model", "x"), "--variant");
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "0", "--model", "x"),
+                "--matches");
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--policy", "rule", "--model", "x"), "exactly one");
+        MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--policy", "clever"), "--policy");
+        MatchCommandTest.expectUserError(CliRunner.run("experiment", "--variants", "proposed,magic"), "--variants");
+        MatchCommandTest.expectUserError(CliRunner.run("experiment", "--seeds", "0"), "--seeds");
+        MatchCommandTest.expectUserError(CliRunner.run("experiment", "--blocks", "-2"), "--blocks");
+        Path file = Files.writeString(tmp.resolve("f"), "x");
+        MatchCommandTest.expectUserError(CliRunner.run("experiment", "--quick", "--out", file.toString()), "is a file");
+        assertEquals("x", Files.readString(file));
+    }
+
+    @Test
+    void tinyExperimentWritesEverything() throws IOException {
+        Path out = tmp.resolve("exp");
+        CliRunner r = CliRunner.run("experiment", "--variants", "proposed,plain", "--seeds", "1", "--blocks", "1",
+                "--train-per-block", "1", "--eval-matches", "1", "--minutes", "0.25", "--out", out.toString(), "--quiet");
+        assertEquals(0, r.code, r.err);
+        for (String f : new String[] {"results.csv", "learning-curve.png", "knowledge.png", "summary.md"}) {
+            assertTrue(Files.size(out.resolve(f)) > 0, f);
+        }
+        assertTrue(Files.readString(out.resolve("summary.md")).contains("| proposed |"));
+        assertTrue(Files.size(out.resolve("replays/proposed.qsr")) > 0, "one replay per variant is kept");
+        assertEquals(0, CliRunner.run("render", out.resolve("replays/plain.qsr").toString(), "--at", "5", "--out",
+                tmp.resolve("f.png").toString()).code);
+        assertTrue(r.out.contains("proposed"), r.out);
+        // Different arguments on the same folder are refused and leave it alone.
+        String before = Files.readString(out.resolve("results.csv"));
+        MatchCommandTest.expectUserError(CliRunner.run("experiment", "--variants", "plain", "--seeds", "1", "--blocks",
+                "1", "--train-per-block", "1", "--eval-matches", "1", "--minutes", "0.25", "--out", out.toString()),
+                "other arguments");
+        assertEquals(before, Files.readString(out.resolve("results.csv")));
+    }
+}

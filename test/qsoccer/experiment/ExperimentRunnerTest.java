@@ -1,0 +1,70 @@
+package qsoccer.experiment;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertThrows;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.io.IOException;
+import java.nio.file.Files;
+import java.nio.file.Path;
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import qsoccer.io.BadInputException;
+import qsoccer.learn.Variant;
+
+/** A small experiment end to end: its rows, thread independence, resuming, and refusing another run's folder. */
+class ExperimentRunnerTest {
+    @TempDir
+    Path tmp;
+
+    static final ExperimentConfig TINY = new ExperimentConfig(List.of(Variant.PROPOSED, Variant.PLAIN), 1, 2, 1, 2,
+            0.5, 5);
+
+    @Test
+    void rowsThreadsAndResume() throws IOException {
+        Path one = tmp.resolve("one");
+        List<ResultRow> rows = new ExperimentRunner(TINY, one, 1, null).run();
+        // 2 references + 2 variants x 1 seed x 2 blocks.
+        assertEquals(6, rows.size());
+        assertEquals("rule", rows.get(0).variant());
+        assertEquals("random", rows.get(1).variant());
+        assertEquals("proposed", rows.get(2).variant());
+        assertEquals(1, rows.get(2).trainingMatches());
+        assertEquals(2, rows.get(3).trainingMatches());
+        for (ResultRow r : rows) {
+            assertEquals(2, r.matches());
+        }
+        assertTrue(rows.get(3).knowledge() > 0);
+        assertTrue(Files.isRegularFile(one.resolve("models/proposed-seed1/manifest.properties")));
+        String csv = Files.readString(one.resolve("results.csv"));
+
+        Path two = tmp.resolve("two");
+        new ExperimentRunner(TINY, two, 2, null).run();
+        assertEquals(csv, Files.readString(two.resolve("results.csv")), "threads must not change results");
+
+        Path three = tmp.resolve("three");
+        ExperimentRunner killed = new ExperimentRunner(TINY, three, 1, null);
+        killed.stopAfterRows = 3;
+        assertThrows(IllegalStateException.class, killed::run);
+        assertEquals(4, Files.readAllLines(three.resolve("results.csv")).size(), "header and 3 rows survive");
+        new ExperimentRunner(TINY, three, 1, null).run();
+        assertEquals(csv, Files.readString(three.resolve("results.csv")), "a resumed run ends the same");
+    }
+
+    @Test
+    void refusesAFolderOfOtherArgumentsOrAFile() throws IOException {
+        Path dir = tmp.resolve("other");
+        ExperimentConfig small = new ExperimentConfig(List.of(Variant.PLAIN), 1, 1, 1, 1, 0.25, 5);
+        new ExperimentRunner(small, dir, 1, null).run();
+        String before = Files.readString(dir.resolve("results.csv"));
+        ExperimentConfig other = new ExperimentConfig(List.of(Variant.PLAIN), 1, 1, 1, 1, 0.25, 6);
+        BadInputException e = assertThrows(BadInputException.class, () -> new ExperimentRunner(other, dir, 1, null).run());
+        assertTrue(e.getMessage().contains("other arguments"), e.getMessage());
+        assertEquals(before, Files.readString(dir.resolve("results.csv")), "nothing already there is destroyed");
+        Path file = Files.writeString(tmp.resolve("afile"), "x");
+        assertThrows(BadInputException.class, () -> new ExperimentRunner(small, file, 1, null).run());
+    }
+}

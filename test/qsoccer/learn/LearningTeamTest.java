@@ -1,0 +1,111 @@
+package qsoccer.learn;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.nio.file.Path;
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.io.TempDir;
+
+import qsoccer.action.Action;
+import qsoccer.knowledge.QTable;
+import qsoccer.match.Role;
+import qsoccer.match.TeamSheet;
+import qsoccer.policy.Decision;
+import qsoccer.policy.Policy;
+
+/** The between-match work of a learning team, and its model folder. */
+class LearningTeamTest {
+    @TempDir
+    Path tmp;
+
+    @Test
+    void transferMergesOnlyWhatEachLearnerAddedAndEveryoneContinuesFromIt() {
+        LearningTeam t = new LearningTeam(Variant.TRANSFER, TeamSheet.defaultHome(), 1);
+        Learner[] defs = t.learners().stream().filter(l -> l.role == Role.DEF).toArray(Learner[]::new);
+        assertEquals(4, defs.length);
+        // Match 1: two defenders learn about the same state and action, one about another.
+        defs[0].table.update(5L, 3, 10);
+        defs[0].table.update(5L, 3, 10);
+        defs[1].table.update(5L, 3, 20);
+        defs[1].table.update(5L, 3, 20);
+        defs[1].table.update(5L, 3, 20);
+        defs[2].table.update(9L, 4, 50);
+        t.afterMatch();
+        for (Learner d : defs) {
+            assertEquals(5, d.table.visits(5L, 3));
+            assertEquals(16.0, d.table.q(5L, 3), 1e-12);
+            assertEquals(1, d.table.visits(9L, 4));
+        }
+        // Match 2: one defender adds one visit; the shared base must not be counted four times.
+        defs[3].table.update(5L, 3, 100);
+        t.afterMatch();
+        for (Learner d : defs) {
+            assertEquals(6, d.table.visits(5L, 3));
+            assertEquals((5 * 16.0 + 100) / 6, d.table.q(5L, 3), 1e-9);
+        }
+        // Other roles are untouched.
+        Learner mid = t.learners().stream().filter(l -> l.role == Role.MID).findFirst().orElseThrow();
+        assertEquals(0, mid.table.size());
+    }
+
+    @Test
+    void withoutTransferEachKeepsHisOwn() {
+        LearningTeam t = new LearningTeam(Variant.PLAIN, TeamSheet.defaultHome(), 1);
+        Learner a = t.learners().get(0);
+        Learner b = t.learners().get(1);
+        a.table.update(1L, 2, 30);
+        t.afterMatch();
+        assertEquals(1, a.table.size());
+        assertEquals(0, b.table.size());
+    }
+
+    @Test
+    void modelFolderRoundTripGivesIdenticalDecisions() {
+        LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
+        SplittableRandom r = new SplittableRandom(4);
+        for (Learner l : t.learners()) {
+            for (int i = 0; i < 200; i++) {
+                long in = r.nextLong() & ((1L << 35) - 1);
+                int mask = Action.legalMask((in & 4L) != 0);
+                int a;
+                do {
+                    a = 1 + r.nextInt(28);
+                } while (!Action.inMask(mask, a));
+                l.table.update(in, a, r.nextInt(101));
+            }
+        }
+        t.afterMatch();
+        Path dir = tmp.resolve("model");
+        ModelFolder.save(t, dir);
+        LearningTeam back = ModelFolder.load(dir, TeamSheet.defaultHome());
+        assertEquals(t.variant(), back.variant());
+        assertEquals(1, back.matchesTrained());
+        assertEquals(t.knowledge(), back.knowledge());
+        Policy[] a = t.policies(0, true);
+        Policy[] b = back.policies(0, true);
+        SplittableRandom inputs = new SplittableRandom(8);
+        for (int k = 0; k < 11; k++) {
+            Decision da = new Decision(new SplittableRandom(1));
+            Decision db = new Decision(new SplittableRandom(1));
+            for (int i = 0; i < 500; i++) {
+                long in = inputs.nextLong() & ((1L << 35) - 1);
+                boolean has = (in & 4L) != 0;
+                da.inputs = in;
+                db.inputs = in;
+                da.legalMask = Action.legalMask(has);
+                db.legalMask = Action.legalMask(has);
+                da.role = t.sheet().players().get(k).role();
+                db.role = da.role;
+                assertEquals(a[k].choose(da), b[k].choose(db), "slot " + k);
+            }
+        }
+        for (Learner l : t.learners()) {
+            QTable q = back.learner(l.slot).table();
+            assertEquals(l.table.data(), q.data());
+            assertTrue(l.network().sameWeights(back.learner(l.slot).network()));
+        }
+    }
+}

@@ -1,0 +1,69 @@
+package qsoccer.view;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertNotNull;
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import java.util.List;
+
+import org.junit.jupiter.api.Test;
+
+import qsoccer.action.Action;
+import qsoccer.match.Match;
+import qsoccer.match.PlayerSheet;
+import qsoccer.match.Skill;
+import qsoccer.perception.Inputs;
+import qsoccer.replay.DecisionRecord;
+import qsoccer.replay.Frame;
+import qsoccer.replay.Replay;
+
+/** The inspector names the player, his skills, his action, his inputs, and a learned policy's ranking. */
+class InspectorTextTest {
+    static final Replay REPLAY = Matches.recorded(8, 1);
+
+    @Test
+    void learnedPlayerShowsEverything() {
+        int i = 6;
+        Frame f = new Frame();
+        REPLAY.sample(20, f);
+        DecisionRecord d = REPLAY.decisionAt(i, 20);
+        assertNotNull(d);
+        String html = InspectorText.html(REPLAY.info(), f, i, d);
+        PlayerSheet s = REPLAY.info().player(i);
+        assertTrue(html.contains(s.name()), html);
+        assertTrue(html.contains("home " + s.number()), html);
+        assertTrue(html.contains(s.role().label()));
+        assertTrue(html.contains("network"));
+        for (Skill k : Skill.values()) {
+            assertTrue(html.contains(k.label()), k.label());
+        }
+        for (int n = 1; n <= Inputs.COUNT; n++) {
+            assertTrue(html.contains(Inputs.name(n)), Inputs.name(n));
+        }
+        assertTrue(html.contains(Inputs.toString(d.inputs())));
+        assertTrue(html.contains("view range"));
+        if (f.action[i] > 0) {
+            assertTrue(html.contains(Action.of(f.action[i]).label()));
+        }
+        List<Integer> ranked = InspectorText.ranked(d);
+        assertEquals(d.action(), ranked.get(0), "the chosen action has the top score");
+        assertEquals(Integer.bitCount(legalMask(d)), ranked.size(), "every legal action, ranked");
+        assertTrue(html.contains("&larr;"), "the choice is marked");
+    }
+
+    private static int legalMask(DecisionRecord d) {
+        return Action.legalMask(d.input(Inputs.I_HAVE_BALL));
+    }
+
+    @Test
+    void rulePlayerSaysThereAreNoScores() {
+        int i = Match.TEAM_SIZE + 4;
+        Frame f = new Frame();
+        REPLAY.sample(30, f);
+        String html = InspectorText.html(REPLAY.info(), f, i, REPLAY.decisionAt(i, 30));
+        assertTrue(html.contains("no scores"), html);
+        assertTrue(html.contains("away"));
+        String none = InspectorText.html(REPLAY.info(), f, i, null);
+        assertTrue(none.contains("none yet"));
+    }
+}
