@@ -111,12 +111,24 @@ public final class ActionContext {
         return -p.side.attackSign() * Pitch.HALF_LENGTH;
     }
 
-    /** p's formation position (world frame) given where he believes the ball is. */
+    /**
+     * p's formation position (world frame) given where he believes the ball is. When the
+     * opponents have the ball (the referee's call) the team drops into a deeper, compact block:
+     * defenders and midfielders 8 m, forwards 4 m.
+     */
     double homeX(Player p) {
         Formation f = match.formation(p.side);
         int s = p.side.attackSign();
-        return s * f.homeX(p.slot, s * ballX(p), s * ballY(p));
+        double x = f.homeX(p.slot, s * ballX(p), s * ballY(p));
+        if (match.lastControl() == p.side.opponent() && p.role != Role.GK) {
+            x = Math.max(-Pitch.HALF_LENGTH + 8.0, x - (p.role == Role.ATT ? DROP_FORWARD : DROP_BLOCK));
+        }
+        return s * x;
     }
+
+    /** How far the block drops without the ball, in metres. */
+    static final double DROP_BLOCK = 8.0;
+    static final double DROP_FORWARD = 4.0;
 
     double homeY(Player p) {
         Formation f = match.formation(p.side);

@@ -217,7 +217,7 @@ final class Kicks {
                 keeperY = m.y(j);
             }
         }
-        double corner = Pitch.GOAL_HALF_WIDTH - 0.5;
+        double corner = Pitch.GOAL_HALF_WIDTH - 0.3;
         double y;
         if (Math.abs(keeperY) < 0.3) {
             y = c.rng.nextBoolean() ? corner : -corner;

@@ -357,9 +357,13 @@ final class Moves {
         }
     };
 
-    /** 11: toward the opponent penalty area. */
+    /**
+     * 11: toward the opponent penalty area, but no more than 25 m beyond the ball: without
+     * offside a forward who waits in the box takes no part in the build-up.
+     */
     static final Behaviour ATTACK_1 = (c, p) -> {
-        double tx = ActionContext.wx(p, 42.0);
+        double ballOwnX = p.side.attackSign() * c.ballX(p);
+        double tx = ActionContext.wx(p, Math.min(42.0, ballOwnX + 25.0));
         double ty = ActionContext.wy(p, Math.max(-14, Math.min(14, p.ownY())));
         if (c.hasBall(p)) {
             return dribbleTo(c, p, tx, ty, 1.0);

@@ -36,7 +36,9 @@ public final class Match {
     public static final double TACKLE_REACH = 1.4;
     public static final double SLIDE_REACH = 2.4;
     static final double DOWN_AFTER_SLIDE = 1.2;
-    static final double NO_TOUCH_AFTER_FAILED_TACKLE = 0.6;
+    static final double NO_TOUCH_AFTER_FAILED_TACKLE = 0.8;
+    // A tackler who lost the duel is off balance for this long.
+    static final double BEATEN_PAUSE = 0.4;
     // Teammates of a pass's receiver leave it alone while it moves faster than this.
     static final double LET_RUN_SPEED = 4.0;
 
@@ -746,12 +748,14 @@ public final class Match {
         // from straight behind the odds drop by 0.15.
         double toTackler = Math.atan2(t.y - c.y, t.x - c.x);
         double facing = Math.cos(Angles.diff(toTackler, c.heading));
-        double pWin = 0.6 + 0.6 * (attack - defend) - 0.075 * (1 - facing);
+        double pWin = 0.55 + 0.6 * (attack - defend) - 0.15 * (1 - facing);
         // An inconsistent tackler's odds are spread toward a coin toss.
         pWin = 0.5 + (pWin - 0.5) / t.noiseScale;
         pWin = Math.max(0.1, Math.min(0.9, pWin));
         if (rng.nextDouble() >= pWin) {
+            // Beaten: he needs a moment to recover before he can turn and chase.
             t.noTouchUntil = now + NO_TOUCH_AFTER_FAILED_TACKLE;
+            t.downUntil = Math.max(t.downUntil, now + BEATEN_PAUSE);
             emit(EventType.TACKLE, t.side, i, c.index, actionId, false);
             return true;
         }
