@@ -7,11 +7,9 @@ import qsoccer.io.BadInputException;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.ModelFolder;
 import qsoccer.match.Match;
-import qsoccer.match.Role;
 import qsoccer.match.TeamSheet;
+import qsoccer.policy.Lineups;
 import qsoccer.policy.Policy;
-import qsoccer.policy.RandomPolicy;
-import qsoccer.policy.RulePolicy;
 
 /** Turns command-line words into team sheets and policies. */
 final class Teams {
@@ -30,7 +28,7 @@ final class Teams {
      * folder. Every keeper plays by the rules (thesis 1.2: the goalkeeper is not trained).
      */
     static void fill(Policy[] all, int first, TeamSheet sheet, String option, String word) {
-        if (word.equals("rule") || word.equals("random")) {
+        if (Lineups.isWord(word)) {
             fillWord(all, first, sheet, word);
             return;
         }
@@ -45,10 +43,6 @@ final class Teams {
 
     /** Fills one side with the rule or random policy (keeper: rule). */
     static void fillWord(Policy[] all, int first, TeamSheet sheet, String word) {
-        Policy outfield = word.equals("rule") ? new RulePolicy() : new RandomPolicy();
-        Policy keeper = new RulePolicy();
-        for (int k = 0; k < Match.TEAM_SIZE; k++) {
-            all[first + k] = sheet.players().get(k).role() == Role.GK ? keeper : outfield;
-        }
+        System.arraycopy(Lineups.side(word, sheet), 0, all, first, Match.TEAM_SIZE);
     }
 }

@@ -17,13 +17,11 @@ import qsoccer.learn.LearningTeam;
 import qsoccer.learn.TrainingRun;
 import qsoccer.learn.Variant;
 import qsoccer.match.Match;
-import qsoccer.match.Role;
 import qsoccer.match.TeamSheet;
 import qsoccer.nn.Network;
 import qsoccer.perception.Inputs;
+import qsoccer.policy.Lineups;
 import qsoccer.policy.Policy;
-import qsoccer.policy.RandomPolicy;
-import qsoccer.policy.RulePolicy;
 import qsoccer.sim.MatchSeries;
 import qsoccer.sim.Seeds;
 import qsoccer.sim.Simulation;
@@ -75,13 +73,7 @@ public final class Benchmarks {
     }
 
     static Policy[] side(String word) {
-        Policy[] p = new Policy[Match.TEAM_SIZE];
-        TeamSheet sheet = TeamSheet.defaultHome();
-        Policy outfield = word.equals("rule") ? new RulePolicy() : new RandomPolicy();
-        for (int k = 0; k < Match.TEAM_SIZE; k++) {
-            p[k] = sheet.players().get(k).role() == Role.GK ? new RulePolicy() : outfield;
-        }
-        return p;
+        return Lineups.side(word, TeamSheet.defaultHome());
     }
 
     /** Runs every figure. */

@@ -7,10 +7,7 @@ import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.Comparator;
 import java.util.List;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
+import java.util.concurrent.Callable;
 import java.util.concurrent.atomic.AtomicLong;
 
 import qsoccer.io.AtomicFiles;
@@ -20,12 +17,11 @@ import qsoccer.learn.ModelFolder;
 import qsoccer.learn.TrainingRun;
 import qsoccer.learn.Variant;
 import qsoccer.match.Match;
-import qsoccer.match.Role;
 import qsoccer.match.TeamSheet;
+import qsoccer.policy.Lineups;
 import qsoccer.policy.Policy;
-import qsoccer.policy.RandomPolicy;
-import qsoccer.policy.RulePolicy;
 import qsoccer.sim.MatchSeries;
+import qsoccer.sim.Parallel;
 import qsoccer.replay.Recorder;
 import qsoccer.sim.Seeds;
 import qsoccer.sim.Simulation;
@@ -83,27 +79,14 @@ public final class ExperimentRunner {
         long perVariantSeed = (long) config.blocks() * (2L * config.trainPerBlock() + config.evalMatches());
         unitsTotal = (long) config.variants().size() * config.seeds() * perVariantSeed
                 + 2L * config.seeds() * config.evalMatches();
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, jobs.size()));
-        try {
-            List<Future<?>> fs = new ArrayList<>();
-            for (Job j : jobs) {
-                fs.add(pool.submit(j::run));
-            }
-            for (Future<?> f : fs) {
-                f.get();
-            }
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted", e);
-        } catch (ExecutionException e) {
-            Throwable c = e.getCause();
-            if (c instanceof RuntimeException re) {
-                throw re;
-            }
-            throw new IllegalStateException(c);
-        } finally {
-            pool.shutdownNow();
+        List<Callable<Void>> tasks = new ArrayList<>();
+        for (Job j : jobs) {
+            tasks.add(() -> {
+                j.run();
+                return null;
+            });
         }
+        Parallel.all(threads, tasks);
         synchronized (rows) {
             return sorted(rows);
         }
@@ -256,7 +239,7 @@ public final class ExperimentRunner {
                     ModelFolder.save(team, state);
                 }
                 final int b = block;
-                MatchSeries.Result r = MatchSeries.play(home, i -> team.policies(0, false), away, i -> lineup("rule", away),
+                MatchSeries.Result r = MatchSeries.play(home, i -> team.policies(0, false), away, i -> Lineups.side("rule", away),
                         config.evalMatches(),
                         i -> Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, b, i),
                         config.minutes(), 1);
@@ -283,7 +266,7 @@ public final class ExperimentRunner {
             long s = Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, config.blocks(), 0);
             Policy[] all = new Policy[Match.PLAYERS];
             System.arraycopy(team.policies(0, true), 0, all, 0, Match.TEAM_SIZE);
-            System.arraycopy(lineup("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
+            System.arraycopy(Lineups.side("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
             Simulation sim = new Simulation(home, away, config.minutes(), s, all);
             Recorder rec = Recorder.attach(sim, s);
             sim.run();
@@ -297,7 +280,7 @@ public final class ExperimentRunner {
             }
             TeamSheet home = TeamSheet.defaultHome();
             TeamSheet away = TeamSheet.defaultAway();
-            MatchSeries.Result r = MatchSeries.play(home, i -> lineup(name, home), away, i -> lineup("rule", away),
+            MatchSeries.Result r = MatchSeries.play(home, i -> Lineups.side(name, home), away, i -> Lineups.side("rule", away),
                     config.evalMatches(), i -> Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, 0, i),
                     config.minutes(), 1);
             advance(config.evalMatches(), "reference " + name);
@@ -306,14 +289,4 @@ public final class ExperimentRunner {
         }
     }
 
-    /** A rule or random side, the keeper always by the rules. */
-    static Policy[] lineup(String word, TeamSheet sheet) {
-        Policy[] p = new Policy[Match.TEAM_SIZE];
-        Policy outfield = word.equals("rule") ? new RulePolicy() : new RandomPolicy();
-        Policy keeper = new RulePolicy();
-        for (int k = 0; k < Match.TEAM_SIZE; k++) {
-            p[k] = sheet.players().get(k).role() == Role.GK ? keeper : outfield;
-        }
-        return p;
-    }
 }

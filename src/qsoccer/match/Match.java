@@ -311,17 +311,17 @@ public final class Match {
             }
             p.vx += ddx;
             p.vy += ddy;
+            double maxTurn = p.turnRate * dt;
             double turn;
             if (p.facePoint) {
-                turn = turnToward(p.faceX - p.x, p.faceY - p.y, ch, sh);
+                turn = turnToward(p.faceX - p.x, p.faceY - p.y, ch, sh, maxTurn);
             } else if (p.faceFixed) {
                 turn = Angles.diff(p.faceHeading, p.heading);
             } else if (wSpeed > 0.3) {
-                turn = turnToward(wvx, wvy, ch, sh);
+                turn = turnToward(wvx, wvy, ch, sh, maxTurn);
             } else {
                 turn = 0;
             }
-            double maxTurn = p.turnRate * dt;
             if (turn > maxTurn) {
                 turn = maxTurn;
             } else if (turn < -maxTurn) {
@@ -341,11 +341,12 @@ public final class Match {
     }
 
     /**
-     * The signed angle from the heading (cos ch, sin sh) to the direction (dx, dy). Within about
-     * 11 degrees the sine stands in for the angle (0.7 % off at most, and the turn is rate-limited
-     * anyway), which spares the arc tangent on almost every step.
+     * The signed angle from the heading (cos ch, sin sh) to the direction (dx, dy), or just its
+     * sign times {@code maxTurn} when it is larger than this step's turn can take (the caller
+     * clamps to that anyway). Within about 11 degrees the sine stands in for the angle (0.7 % off
+     * at most). Both spare the arc tangent on almost every step.
      */
-    private static double turnToward(double dx, double dy, double ch, double sh) {
+    private static double turnToward(double dx, double dy, double ch, double sh, double maxTurn) {
         double along = dx * ch + dy * sh;
         double across = ch * dy - sh * dx;
         double len = Math.sqrt(dx * dx + dy * dy);
@@ -354,6 +355,11 @@ public final class Match {
         }
         if (along > 0 && Math.abs(across) < 0.2 * len) {
             return across / len;
+        }
+        // Beyond maxTurn (< pi/2 at any turning rate here) whenever the direction is not within
+        // maxTurn of the heading: along < len cos(maxTurn) on that side.
+        if (maxTurn < Math.PI / 2 && along < len * Math.cos(maxTurn)) {
+            return across >= 0 ? maxTurn : -maxTurn;
         }
         return Math.atan2(across, along);
     }

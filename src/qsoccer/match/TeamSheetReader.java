@@ -165,8 +165,10 @@ public final class TeamSheetReader {
             throw new BadInputException(source + ": no goalkeeper (role GK), a team has exactly one");
         }
         if (keeperLines.size() > 1) {
-            throw new BadInputException(source + ": " + keeperLines.size() + " goalkeepers (lines "
-                    + englishList(keeperLines) + "), a team has exactly one");
+            // Name the second keeper's line and the role column, where the fix goes.
+            throw new BadInputException(source + ":" + keeperLines.get(1) + ": column 3 (role): "
+                    + keeperLines.size() + " goalkeepers (lines " + englishList(keeperLines)
+                    + "), a team has exactly one");
         }
         return new TeamSheet(teamName, players);
     }

@@ -2,10 +2,7 @@ package qsoccer.sim;
 
 import java.util.ArrayList;
 import java.util.List;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
+import java.util.concurrent.Callable;
 import java.util.function.IntFunction;
 import java.util.function.IntToLongFunction;
 
@@ -59,30 +56,16 @@ public final class MatchSeries {
             }
             return r;
         }
-        ExecutorService pool = Executors.newFixedThreadPool(Math.min(threads, matches));
-        try {
-            List<Future<Result>> fs = new ArrayList<>();
-            for (int i = 0; i < matches; i++) {
-                final int idx = i;
-                fs.add(pool.submit(() -> one(homeSheet, home, awaySheet, away, idx, seedOf.applyAsLong(idx), minutes)));
-            }
-            Result r = Result.NONE;
-            for (Future<Result> f : fs) {
-                r = r.plus(f.get());
-            }
-            return r;
-        } catch (InterruptedException e) {
-            Thread.currentThread().interrupt();
-            throw new IllegalStateException("interrupted", e);
-        } catch (ExecutionException e) {
-            Throwable c = e.getCause();
-            if (c instanceof RuntimeException re) {
-                throw re;
-            }
-            throw new IllegalStateException(c);
-        } finally {
-            pool.shutdownNow();
+        List<Callable<Result>> tasks = new ArrayList<>();
+        for (int i = 0; i < matches; i++) {
+            final int idx = i;
+            tasks.add(() -> one(homeSheet, home, awaySheet, away, idx, seedOf.applyAsLong(idx), minutes));
         }
+        Result r = Result.NONE;
+        for (Result x : Parallel.all(threads, tasks)) {
+            r = r.plus(x);
+        }
+        return r;
     }
 
     /** One match; its result from the home side. */

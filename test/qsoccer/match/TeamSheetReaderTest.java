@@ -145,7 +145,7 @@ class TeamSheetReaderTest {
 
     @Test
     void twoKeepers() throws IOException {
-        assertRefused(withField(7, 3, "GK"), ": 2 goalkeepers (lines 2 and 7), a team has exactly one");
+        assertRefused(withField(7, 3, "GK"), ":7: column 3 (role): 2 goalkeepers (lines 2 and 7), a team has exactly one");
     }
 
     @Test

@@ -120,7 +120,8 @@ class NetworkFileTest {
                 Arguments.of("other dims", "qsoccer-network 1 3 3 2\n" + body,
                         "network is 3-3-2 (inputs-hidden-outputs), expected 3-2-2"),
                 Arguments.of("non-integer dims", "qsoccer-network 1 3.0 2 2\n" + body, "line 1"),
-                Arguments.of("truncated", "qsoccer-network 1 3 2 2\n" + h1 + h2 + o1, "truncated: expected 5 lines, found 4"),
+                Arguments.of("truncated", "qsoccer-network 1 3 2 2\n" + h1 + h2 + o1,
+                        "truncated: expected 5 lines, found 4"),
                 Arguments.of("header only", "qsoccer-network 1 3 2 2\n", "truncated: expected 5 lines, found 1"),
                 Arguments.of("too few", "qsoccer-network 1 3 2 2\n" + h1 + "-0.25 0.5 0.125\n" + o1 + o2,
                         "line 3: expected 4 numbers"),
@@ -134,7 +135,8 @@ class NetworkFileTest {
                         "line 2, field 1: not a number"),
                 Arguments.of("NaN", "qsoccer-network 1 3 2 2\n" + h1 + h2 + o1 + "-0.1 NaN -0.3\n",
                         "line 5, field 2: not a finite number: NaN"),
-                Arguments.of("Infinity", "qsoccer-network 1 3 2 2\n" + h1 + "-0.25 0.5 0.125 -Infinity\n" + o1 + o2,
+                Arguments.of("Infinity",
+                        "qsoccer-network 1 3 2 2\n" + h1 + "-0.25 0.5 0.125 -Infinity\n" + o1 + o2,
                         "line 3, field 4: not a finite number"),
                 Arguments.of("overflow", "qsoccer-network 1 3 2 2\n" + h1 + h2 + o1 + "-0.1 1e999 -0.3\n",
                         "line 5, field 2: not a finite number"),
@@ -144,7 +146,8 @@ class NetworkFileTest {
 
     @ParameterizedTest(name = "{0}")
     @MethodSource("badFiles")
-    void badFileIsRefusedWithOneLineNamingFileAndPlace(String name, String text, String expected) throws IOException {
+    void badFileIsRefusedWithOneLineNamingFileAndPlace(String name, String text, String expected)
+            throws IOException {
         Path file = dir.resolve(name.replace(' ', '-') + ".txt");
         Files.writeString(file, text);
         BadInputException e = assertThrows(BadInputException.class, () -> NetworkFile.read(file, 3, 2, 2));
@@ -158,7 +161,8 @@ class NetworkFileTest {
     @Test
     void theValidVariantOfThoseFilesReads() throws IOException {
         Path file = dir.resolve("ok.txt");
-        Files.writeString(file, "qsoccer-network 1 3 2 2\n0.5 1.0 -2.0 3.0\n-0.25 0.5 0.125 1.0E-5\n0.1 0.2 0.3\n-0.1 -0.2 -0.3\n");
+        Files.writeString(file, "qsoccer-network 1 3 2 2\n0.5 1.0 -2.0 3.0\n-0.25 0.5 0.125 1.0E-5\n"
+                + "0.1 0.2 0.3\n-0.1 -0.2 -0.3\n");
         Network net = NetworkFile.read(file, 3, 2, 2);
         assertEquals(-2.0, net.hiddenWeight(0, 1));
         assertEquals(1.0E-5, net.hiddenWeight(1, 2));

@@ -75,7 +75,8 @@ class NetworkTest {
     @Test
     void sigmoidIsTheLogisticFunctionAndIgnoresTheSignOfZero() {
         assertEquals(0.5, Network.sigmoid(0.0));
-        assertEquals(Double.doubleToRawLongBits(Network.sigmoid(0.0)), Double.doubleToRawLongBits(Network.sigmoid(-0.0)));
+        assertEquals(Double.doubleToRawLongBits(Network.sigmoid(0.0)),
+                Double.doubleToRawLongBits(Network.sigmoid(-0.0)));
         assertEquals(1 / (1 + Math.exp(-2.0)), Network.sigmoid(2.0));
         assertEquals(1.0, Network.sigmoid(40));
         assertEquals(0.0, Network.sigmoid(-800));
@@ -212,7 +213,8 @@ class NetworkTest {
             Network net = Network.fromRows(hiddenRows, outputRows);
             int all = (1 << outputRows.length) - 1;
             for (int mask = 1; mask <= all; mask++) {
-                assertEquals(referenceBest(net, 0L, mask), net.bestAction(0L, mask), "outputs " + outputRows.length);
+                assertEquals(referenceBest(net, 0L, mask), net.bestAction(0L, mask),
+                        "outputs " + outputRows.length);
                 assertEquals(referenceBest(net, 1L, mask), net.bestAction(1L, mask));
             }
         }
@@ -387,7 +389,8 @@ class NetworkTest {
         net.copyWeightsFrom(copy);
         assertTrue(net.sameWeights(copy));
         hr[0][0] = -0.0;
-        assertEquals(0L, Double.doubleToRawLongBits(Network.fromRows(hr, or).hiddenBias(0)), "-0.0 stored as +0.0");
+        assertEquals(0L, Double.doubleToRawLongBits(Network.fromRows(hr, or).hiddenBias(0)),
+                "-0.0 stored as +0.0");
         assertThrows(IllegalArgumentException.class, () -> net.copyWeightsFrom(randomNetwork(rng, 7, 4, 5, 1)));
     }
 
@@ -416,7 +419,8 @@ class NetworkTest {
         wide.forwardBinary(-1L, y);
         assertNotEquals(-1, wide.bestAction(-1L, -1));
         assertEquals(referenceBest(wide, -1L, -1), wide.bestAction(-1L, -1));
-        assertEquals(referenceBest(wide, Long.MIN_VALUE, Integer.MIN_VALUE), wide.bestAction(Long.MIN_VALUE, Integer.MIN_VALUE));
+        assertEquals(referenceBest(wide, Long.MIN_VALUE, Integer.MIN_VALUE),
+                wide.bestAction(Long.MIN_VALUE, Integer.MIN_VALUE));
     }
 
     @Test

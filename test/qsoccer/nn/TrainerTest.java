@@ -6,6 +6,7 @@ import static org.junit.jupiter.api.Assertions.assertThrows;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.util.ArrayList;
+import java.util.Arrays;
 import java.util.HashSet;
 import java.util.List;
 import java.util.Set;
@@ -59,7 +60,8 @@ class TrainerTest {
     @Test
     void learnsAStructuredRuleWithLegalMasksAndGeneralisesToUnseenVectors() {
         // Target: the lowest output k whose input bit k is set and which is legal; each legal
-        // mask excludes one random output (the network does not see the masks). Trained on 600 vectors, tested on 200 others.
+        // mask excludes one random output (the network does not see the masks). Trained on 600
+        // vectors, tested on 200 others.
         SplittableRandom data = new SplittableRandom(34);
         long[] all = distinctInputs(data, 800);
         int[] masks = new int[800];
@@ -72,14 +74,14 @@ class TrainerTest {
             targets[e] = Integer.numberOfTrailingZeros(candidates);
             masks[e] = mask | 1 << targets[e];
         }
-        long[] train = java.util.Arrays.copyOf(all, 600);
+        long[] train = Arrays.copyOf(all, 600);
         Network net = new Network(IN, HID, OUT, new SplittableRandom(35));
-        TrainingReport r = Trainer.defaults().train(net, train, java.util.Arrays.copyOf(targets, 600),
-                java.util.Arrays.copyOf(masks, 600), new SplittableRandom(36));
+        TrainingReport r = Trainer.defaults().train(net, train, Arrays.copyOf(targets, 600),
+                Arrays.copyOf(masks, 600), new SplittableRandom(36));
         assertTrue(r.agreement() > 0.9, "report " + r);
         assertTrue(r.mae() < 0.15, "report " + r);
-        Evaluation unseen = Trainer.evaluate(net, java.util.Arrays.copyOfRange(all, 600, 800),
-                java.util.Arrays.copyOfRange(targets, 600, 800), java.util.Arrays.copyOfRange(masks, 600, 800));
+        Evaluation unseen = Trainer.evaluate(net, Arrays.copyOfRange(all, 600, 800),
+                Arrays.copyOfRange(targets, 600, 800), Arrays.copyOfRange(masks, 600, 800));
         assertTrue(unseen.agreement() > 0.6, "unseen " + unseen);
     }
 
@@ -119,6 +121,7 @@ class TrainerTest {
                 (epoch, mae, agreement) -> epochs.add(new double[] {epoch, mae, agreement}));
         assertEquals(r.epochs(), epochs.size());
         double best = epochs.stream().mapToDouble(e -> e[2]).max().orElseThrow();
+        assertTrue(epochs.get(epochs.size() - 1)[2] < best, "this run's last epoch is not its best");
         assertEquals(best, r.agreement());
         double bestMae = epochs.stream().filter(e -> e[2] == best).mapToDouble(e -> e[1]).min().orElseThrow();
         assertEquals(bestMae, r.mae());
@@ -194,7 +197,8 @@ class TrainerTest {
             targets[e] = data.nextInt(OUT);
         }
         Network net = new Network(IN, HID, OUT, new SplittableRandom(48));
-        TrainingReport r = Trainer.defaults().withMaxEpochs(3).train(net, inputs, targets, null, new SplittableRandom(49));
+        TrainingReport r = Trainer.defaults().withMaxEpochs(3)
+                .train(net, inputs, targets, null, new SplittableRandom(49));
         assertTrue(r.stoppedByCap());
         assertEquals(3, r.epochs());
         assertEquals(1500L, r.examplesSeen());
@@ -217,9 +221,12 @@ class TrainerTest {
         Network before = net.copy();
         Trainer t = Trainer.defaults();
         SplittableRandom rng = new SplittableRandom(53);
-        assertThrows(IllegalArgumentException.class, () -> t.train(net, new long[] {1, 2}, new int[] {1}, null, rng));
-        assertThrows(IllegalArgumentException.class, () -> t.train(net, new long[] {1, 2}, new int[] {1, OUT}, null, rng));
-        assertThrows(IllegalArgumentException.class, () -> t.train(net, new long[] {1, 1L << IN}, new int[] {1, 2}, null, rng));
+        assertThrows(IllegalArgumentException.class,
+                () -> t.train(net, new long[] {1, 2}, new int[] {1}, null, rng));
+        assertThrows(IllegalArgumentException.class,
+                () -> t.train(net, new long[] {1, 2}, new int[] {1, OUT}, null, rng));
+        assertThrows(IllegalArgumentException.class,
+                () -> t.train(net, new long[] {1, 1L << IN}, new int[] {1, 2}, null, rng));
         assertThrows(IllegalArgumentException.class,
                 () -> t.train(net, new long[] {1, 2}, new int[] {1, 2}, new int[] {0b10, 0b10}, rng));
         assertThrows(IllegalArgumentException.class,
