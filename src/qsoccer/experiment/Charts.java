@@ -112,7 +112,7 @@ public final class Charts {
         g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
         g.setColor(Color.WHITE);
         g.fillRect(0, 0, WIDTH, HEIGHT);
-        int left = 110;
+        int left = 125;
         int right = WIDTH - 260;
         int top = 70;
         int bottom = HEIGHT - 90;
@@ -157,7 +157,7 @@ public final class Charts {
         g.drawString(xLabel, (left + right) / 2 - fm.stringWidth(xLabel) / 2, bottom + 55);
         Graphics2D gy = (Graphics2D) g.create();
         gy.rotate(-Math.PI / 2);
-        gy.drawString(yLabel, -(top + bottom) / 2 - fm.stringWidth(yLabel) / 2, 35);
+        gy.drawString(yLabel, -(top + bottom) / 2 - fm.stringWidth(yLabel) / 2, 22);
         gy.dispose();
         // Bands, then lines.
         int legendY = top + 10;

@@ -16,7 +16,7 @@ public record ExperimentConfig(List<Variant> variants, int seeds, int blocks, in
     /** The default experiment: about ten minutes on a 2-core machine (see the README). */
     public static ExperimentConfig defaults() {
         return new ExperimentConfig(List.of(Variant.PROPOSED, Variant.DECOMPOSITION, Variant.TRANSFER, Variant.PLAIN),
-                3, 5, 10, 20, 10, 1);
+                4, 7, 10, 30, 10, 1);
     }
 
     /** The quick experiment: under a minute, for a first look and for tests. */
