@@ -77,6 +77,14 @@ public final class Encoder {
         }
         // 6: a known opponent within 5 m and within 30 degrees of the heading.
         int oppFirst = Match.first(side.opponent());
+        // Which opponents he knows of (memory younger than 3 s), as bits from oppFirst: the lane
+        // and space tests below loop over these alone.
+        int knownOpp = 0;
+        for (int j = 0; j < Match.TEAM_SIZE; j++) {
+            if (mem.known(oppFirst + j, now)) {
+                knownOpp |= 1 << j;
+            }
+        }
         double hx = Math.cos(me.heading);
         double hy = Math.sin(me.heading);
         for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
@@ -152,14 +160,14 @@ public final class Encoder {
             }
             double tx = mem.x(t);
             double ty = mem.y(t);
-            if (!laneFree(me.x, me.y, tx, ty, oppFirst, mem, now)) {
+            if (!laneFree(me.x, me.y, tx, ty, oppFirst, knownOpp, mem)) {
                 continue;
             }
             canPass = true;
             double tox = sign * tx;
             double toy = sign * ty;
             if (Planar.dist(tox, toy, Pitch.HALF_LENGTH, 0) <= myGoalDist - THROUGH_GAIN
-                    && spaceInFront(tox, toy, sign, oppFirst, mem, now)) {
+                    && spaceInFront(tox, toy, sign, oppFirst, knownOpp, mem)) {
                 through = true;
             }
         }
@@ -212,11 +220,27 @@ public final class Encoder {
         return b;
     }
 
-    /** No known opponent within {@link #LANE_CLEARANCE} of the segment from (ax, ay) to (bx, by). */
-    static boolean laneFree(double ax, double ay, double bx, double by, int oppFirst, Memory mem, double now) {
-        double c2 = LANE_CLEARANCE * LANE_CLEARANCE;
-        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
-            if (mem.known(j, now) && Planar.segmentDist2(mem.x(j), mem.y(j), ax, ay, bx, by) < c2) {
+    /**
+     * No known opponent (bits of {@code knownOpp} from {@code oppFirst}) within
+     * {@link #LANE_CLEARANCE} of the segment from (ax, ay) to (bx, by). An opponent outside the
+     * segment's box widened by the clearance is farther than the clearance, so the box test
+     * rejects exactly what the distance test would.
+     */
+    static boolean laneFree(double ax, double ay, double bx, double by, int oppFirst, int knownOpp, Memory mem) {
+        double c = LANE_CLEARANCE;
+        double c2 = c * c;
+        double minX = Math.min(ax, bx) - c;
+        double maxX = Math.max(ax, bx) + c;
+        double minY = Math.min(ay, by) - c;
+        double maxY = Math.max(ay, by) + c;
+        for (int m = knownOpp; m != 0; m &= m - 1) {
+            int j = oppFirst + Integer.numberOfTrailingZeros(m);
+            double px = mem.x(j);
+            double py = mem.y(j);
+            if (px < minX || px > maxX || py < minY || py > maxY) {
+                continue;
+            }
+            if (Planar.segmentDist2(px, py, ax, ay, bx, by) < c2) {
                 return false;
             }
         }
@@ -224,12 +248,10 @@ public final class Encoder {
     }
 
     /** No known opponent within {@link #THROUGH_SPACE} of the receiver and nearer the goal than him. */
-    static boolean spaceInFront(double tox, double toy, int sign, int oppFirst, Memory mem, double now) {
+    static boolean spaceInFront(double tox, double toy, int sign, int oppFirst, int knownOpp, Memory mem) {
         double s2 = THROUGH_SPACE * THROUGH_SPACE;
-        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
-            if (!mem.known(j, now)) {
-                continue;
-            }
+        for (int m = knownOpp; m != 0; m &= m - 1) {
+            int j = oppFirst + Integer.numberOfTrailingZeros(m);
             double jx = sign * mem.x(j);
             double jy = sign * mem.y(j);
             if (jx > tox && Planar.dist2(jx, jy, tox, toy) < s2) {
