@@ -106,12 +106,41 @@ public final class ExperienceLog {
      * @return the number of decisions updated
      */
     public int reward(double r, QTable table, double gamma) {
+        return rewardEarlier(0, r, table, gamma);
+    }
+
+    /**
+     * Gives reward {@code r} to the decision {@code later} places before the newest (the one that
+     * earned it, when the player has decided again since, e.g. after kicking a pass whose outcome
+     * comes later), propagates it back along the chain before it, and drops that part of the
+     * chain; the {@code later} newest decisions stay waiting for the next reward. With
+     * {@code later} at least the chain's length nothing is rewarded.
+     *
+     * @return the number of decisions updated
+     */
+    public int rewardEarlier(int later, double r, QTable table, double gamma) {
+        if (later < 0) {
+            throw new IllegalArgumentException("later " + later + " is negative");
+        }
         if (!Double.isFinite(r)) {
             throw new IllegalArgumentException("reward " + r + " is not finite");
         }
         if (!(gamma >= 0 && gamma <= 1)) {
             throw new IllegalArgumentException("gamma " + gamma + " is not in [0, 1]");
         }
+        if (later >= count) {
+            return 0;
+        }
+        int keep = later;
+        count -= keep;
+        int updated = rewardAll(r, table, gamma);
+        // Bring back the kept newest decisions, which follow the rewarded part in the ring.
+        count = keep;
+        return updated;
+    }
+
+    /** Rewards the whole chain as it stands ({@code count} decisions from {@code head}) and empties it. */
+    private int rewardAll(double r, QTable table, double gamma) {
         int cap = inputs.length;
         int updated = 0;
         if (count > 0) {
@@ -132,8 +161,10 @@ public final class ExperienceLog {
                 next = inputs[at];
                 updated++;
             }
+            // The rewarded decisions leave the chain; what follows them (if any) starts it anew.
+            head = (head + count) % cap;
         }
-        clear();
+        count = 0;
         return updated;
     }
 

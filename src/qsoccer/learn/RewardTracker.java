@@ -31,6 +31,10 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
     private final Match match;
     private final boolean[] inBox = new boolean[Match.TEAM_SIZE];
     private final boolean[] inZone = new boolean[Match.TEAM_SIZE];
+    // A learner's last kick (pass or shot) whose outcome is still to come, and how many decisions
+    // he has made since: its outcome is credited to the kicking decision, not to the later ones.
+    private final boolean[] kickPending = new boolean[Match.TEAM_SIZE];
+    private final int[] sinceKick = new int[Match.TEAM_SIZE];
     private int lastController = -1;
     private long rewardsGiven;
 
@@ -63,15 +67,38 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
         Learner l = learnerOf(p.index);
         if (l != null) {
             l.log.record(d.inputs, action, d.time);
+            if (kickPending[l.slot]) {
+                sinceKick[l.slot]++;
+            }
         }
     }
 
+    /** A reward for what the learner is doing now: his newest decision earned it. */
     private void give(Learner l, boolean teamHasBall, RewardEvent e) {
         double r = scheme.reward(l.role, teamHasBall, e);
         if (!Double.isNaN(r)) {
             l.log.reward(r, l.table, LearningTeam.GAMMA);
             rewardsGiven++;
+            // The whole chain is rewarded: a pending kick's decision went with it.
+            kickPending[l.slot] = false;
         }
+    }
+
+    /**
+     * A reward for the outcome of the learner's last kick (a pass taken or lost, a goal from his
+     * shot): the decision that kicked earned it, even if he has decided again since.
+     */
+    private void giveForKick(Learner l, boolean teamHasBall, RewardEvent e) {
+        if (!kickPending[l.slot]) {
+            give(l, teamHasBall, e);
+            return;
+        }
+        double r = scheme.reward(l.role, teamHasBall, e);
+        if (!Double.isNaN(r)) {
+            l.log.rewardEarlier(sinceKick[l.slot], r, l.table, LearningTeam.GAMMA);
+            rewardsGiven++;
+        }
+        kickPending[l.slot] = false;
     }
 
     private void giveAll(boolean teamHasBall, RewardEvent e) {
@@ -83,9 +110,23 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
     @Override
     public void onEvent(MatchEvent e) {
         switch (e.type()) {
+            case PASS, SHOT -> {
+                Learner kicker = learnerOf(e.player());
+                if (kicker != null) {
+                    kickPending[kicker.slot] = true;
+                    sinceKick[kicker.slot] = 0;
+                }
+            }
             case CONTROL -> {
                 int prev = lastController;
                 lastController = e.player();
+                Learner taker = learnerOf(e.player());
+                if (taker != null && prev != e.player()) {
+                    // The ball is his again: no earlier kick of his is waiting for an outcome.
+                    if (kickPending[taker.slot]) {
+                        kickPending[taker.slot] = false;
+                    }
+                }
                 if (prev < 0 || prev == e.player()) {
                     return;
                 }
@@ -96,7 +137,7 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
                 // The ball changed sides: the last holder lost it, the new one won it.
                 Learner lost = learnerOf(prev);
                 if (lost != null) {
-                    give(lost, true, RewardEvent.LOST_BALL);
+                    giveForKick(lost, true, RewardEvent.LOST_BALL);
                 }
                 Learner won = learnerOf(e.player());
                 if (won != null) {
@@ -106,17 +147,22 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
             case PASS_COMPLETED -> {
                 Learner passer = learnerOf(e.player());
                 if (passer != null) {
-                    give(passer, true, RewardEvent.PASS_COMPLETED);
                     Player receiver = match.player(e.other());
-                    if (Zones.inOpponentPenaltyArea(receiver.ownX(), receiver.ownY())) {
-                        give(passer, true, RewardEvent.BALL_INTO_BOX);
+                    boolean box = Zones.inOpponentPenaltyArea(receiver.ownX(), receiver.ownY());
+                    // One reward for the pass: into the box is worth more to an attacker, a
+                    // completed pass more to a midfielder; the kicking decision takes the larger.
+                    RewardEvent best = RewardEvent.PASS_COMPLETED;
+                    if (box && scheme.reward(passer.role, true, RewardEvent.BALL_INTO_BOX)
+                            > scheme.reward(passer.role, true, RewardEvent.PASS_COMPLETED)) {
+                        best = RewardEvent.BALL_INTO_BOX;
                     }
+                    giveForKick(passer, true, best);
                 }
             }
             case GOAL -> {
                 Learner scorer = learnerOf(e.player());
                 if (scorer != null) {
-                    give(scorer, true, e.side() == side ? RewardEvent.SCORE : RewardEvent.OWN_GOAL);
+                    giveForKick(scorer, true, e.side() == side ? RewardEvent.SCORE : RewardEvent.OWN_GOAL);
                 }
                 giveAll(e.side() == side, e.side() == side ? RewardEvent.TEAM_SCORED : RewardEvent.TEAM_CONCEDED);
                 lastController = -1;

@@ -71,7 +71,8 @@ class LearningCommandsTest {
         // A truncated experience file.
         Path exp = m.resolve("experience-9.csv");
         String text = Files.readString(exp);
-        Files.writeString(exp, text.substring(0, text.length() / 2 + 7));
+        // Cut in the middle of a row, just after a comma, as an interrupted copy would.
+        Files.writeString(exp, text.substring(0, text.lastIndexOf(',', text.length() / 2) + 1));
         MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", m.toString()), "experience-9.csv");
         Files.writeString(exp, text);
         // A hand-edited network file, one of other dimensions, and a newer format version.

@@ -152,4 +152,25 @@ class ExperienceLogTest {
         assertThrows(IllegalArgumentException.class, () -> log.reward(1, t, 1.5));
         assertThrows(IllegalArgumentException.class, () -> log.reward(Double.NaN, t, 0.9));
     }
+
+    @Test
+    void rewardEarlierCreditsTheEarningDecisionAndKeepsTheLaterOnes() {
+        QTable t = new QTable();
+        ExperienceLog log = new ExperienceLog();
+        log.record(S1, 1, 0.0);
+        log.record(S2, 2, 0.3);   // the kick
+        log.record(S3, 3, 0.6);   // decided again after kicking
+        // The pass is completed: its reward belongs to the kick, one decision back.
+        assertEquals(2, log.rewardEarlier(1, 90, t, 0.9));
+        assertEquals(90.0, t.q(S2, 2), 1e-12);
+        assertEquals(81.0, t.q(S1, 1), 1e-12);
+        assertEquals(0, t.visits(S3, 3));
+        assertEquals(1, log.size(), "the later decision waits for the next reward");
+        assertEquals(1, log.reward(40, t, 0.9));
+        assertEquals(40.0, t.q(S3, 3), 1e-12);
+        // Asking further back than the chain reaches rewards nothing and keeps the chain.
+        log.record(S1, 4, 1.0);
+        assertEquals(0, log.rewardEarlier(3, 50, t, 0.9));
+        assertEquals(1, log.size());
+    }
 }
