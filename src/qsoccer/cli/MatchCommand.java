@@ -38,7 +38,7 @@ final class MatchCommand implements Command {
             Plays one match headless and prints one line per statistic,
             "stat <name> <home> <away>", then the score "home <goals> - <goals> away".
 
-              --home P          home policy: rule, random (default rule)
+              --home P          home policy: rule, random or a model folder (default rule)
               --away P          away policy (default rule)
               --home-sheet F    team sheet CSV replacing the default home sheet
               --away-sheet F    team sheet CSV replacing the default away sheet
