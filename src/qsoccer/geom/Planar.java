@@ -48,9 +48,4 @@ public final class Planar {
     private static double cross(double px, double py, double ax, double ay, double bx, double by) {
         return (px - bx) * (ay - by) - (ax - bx) * (py - by);
     }
-
-    /** Bearing of b seen from a, counter-clockwise from +x. */
-    public static double bearing(double ax, double ay, double bx, double by) {
-        return Math.atan2(by - ay, bx - ax);
-    }
 }

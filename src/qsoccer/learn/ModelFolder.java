@@ -96,14 +96,13 @@ public final class ModelFolder {
         if (version < 1) {
             throw new BadInputException(manifest + ": bad format_version " + version);
         }
-        Variant v;
-        try {
-            v = new Variant(bool(p, manifest, "decompose"), bool(p, manifest, "transfer"), bool(p, manifest, "network"));
-        } catch (BadInputException e) {
-            throw e;
-        }
+        Variant v = new Variant(bool(p, manifest, "decompose"), bool(p, manifest, "transfer"),
+                bool(p, manifest, "network"));
         long seed = longValue(p, manifest, "seed");
         int matches = intValue(p, manifest, "matches_trained");
+        if (matches < 0) {
+            throw new BadInputException(manifest + ": matches_trained must not be negative, got " + matches);
+        }
         LearningTeam team = new LearningTeam(v, sheet, seed);
         team.setMatchesTrained(matches);
         String players = required(p, manifest, "players");
@@ -150,12 +149,11 @@ public final class ModelFolder {
     }
 
     private static int intValue(Properties p, Path file, String key) {
-        String s = required(p, file, key);
-        try {
-            return Integer.parseInt(s);
-        } catch (NumberFormatException e) {
-            throw new BadInputException(file + ": " + key + " must be a whole number, got \"" + s + "\"");
+        long v = longValue(p, file, key);
+        if (v < Integer.MIN_VALUE || v > Integer.MAX_VALUE) {
+            throw new BadInputException(file + ": " + key + " is out of range: " + v);
         }
+        return (int) v;
     }
 
     private static long longValue(Properties p, Path file, String key) {

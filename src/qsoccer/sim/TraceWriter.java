@@ -2,7 +2,6 @@ package qsoccer.sim;
 
 import java.nio.file.Path;
 
-import qsoccer.action.Action;
 import qsoccer.io.AtomicFiles;
 import qsoccer.match.Player;
 import qsoccer.perception.Inputs;
@@ -48,10 +47,5 @@ public final class TraceWriter implements DecisionListener {
     /** Writes the trace to a file atomically. */
     public void write(Path file) {
         AtomicFiles.writeText(file, w -> w.append(rows));
-    }
-
-    /** Whether an action id is legal for the "I have ball" input of a trace row (used by checks). */
-    public static boolean legalForRow(long inputs, int action) {
-        return Action.of(action).legal(Inputs.get(inputs, Inputs.I_HAVE_BALL));
     }
 }
