@@ -80,6 +80,15 @@ public final class AtomicFiles {
 
     /** A short human description of an I/O failure. */
     public static String describe(IOException e) {
+        if (e instanceof java.nio.file.NoSuchFileException) {
+            return "no such file or folder";
+        }
+        if (e instanceof java.nio.file.AccessDeniedException) {
+            return "permission denied";
+        }
+        if (e instanceof java.nio.file.FileSystemException fs && fs.getReason() != null) {
+            return fs.getReason();
+        }
         String m = e.getMessage();
         String kind = e.getClass().getSimpleName().replace("Exception", "");
         return m == null ? kind : kind + " " + m;
