@@ -17,6 +17,11 @@ final class Progress {
         this.on = !quiet && System.console() != null && err == System.err;
     }
 
+    /** Whether the line is shown at all (so callers can skip building it). */
+    boolean on() {
+        return on;
+    }
+
     /** Seconds since the work started. */
     double elapsed() {
         return (System.nanoTime() - start) / 1e9;

@@ -92,8 +92,10 @@ final class TrainCommand implements Command {
             ga += r.goalsAgainst();
             simNanos += r.simNanos();
             learnNanos += r.learnNanos();
-            progress.show(String.format(Locale.ROOT, "train %s: match %d/%d, goals %d-%d, knowledge %d",
-                    variant.name(), m + 1, matches, gf, ga, team.knowledge()), (m + 1.0) / matches);
+            if (progress.on()) {
+                progress.show(String.format(Locale.ROOT, "train %s: match %d/%d, goals %d-%d, knowledge %d",
+                        variant.name(), m + 1, matches, gf, ga, team.knowledge()), (m + 1.0) / matches);
+            }
         }
         progress.done();
         ModelFolder.save(team, dir);

@@ -207,6 +207,11 @@ public final class ExperimentRunner {
             this.seed = seed;
         }
 
+        /** The seed of evaluation match i after block b (0 for the reference teams). */
+        long evalSeed(int b, int i) {
+            return Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, b, i);
+        }
+
         long runSeed() {
             return Seeds.derive(config.seed(), Seeds.of(name), seed);
         }
@@ -241,7 +246,7 @@ public final class ExperimentRunner {
                 final int b = block;
                 MatchSeries.Result r = MatchSeries.play(home, i -> team.policies(0, false), away, i -> Lineups.side("rule", away),
                         config.evalMatches(),
-                        i -> Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, b, i),
+                        i -> evalSeed(b, i),
                         config.minutes(), 1);
                 advance(config.evalMatches(), String.format("%s seed %d: block %d/%d, evaluated", name, seed + 1,
                         block, config.blocks()));
@@ -263,7 +268,7 @@ public final class ExperimentRunner {
             if (Files.exists(file)) {
                 return;
             }
-            long s = Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, config.blocks(), 0);
+            long s = evalSeed(config.blocks(), 0);
             Policy[] all = new Policy[Match.PLAYERS];
             System.arraycopy(team.policies(0, true), 0, all, 0, Match.TEAM_SIZE);
             System.arraycopy(Lineups.side("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
@@ -281,7 +286,7 @@ public final class ExperimentRunner {
             TeamSheet home = TeamSheet.defaultHome();
             TeamSheet away = TeamSheet.defaultAway();
             MatchSeries.Result r = MatchSeries.play(home, i -> Lineups.side(name, home), away, i -> Lineups.side("rule", away),
-                    config.evalMatches(), i -> Seeds.derive(config.seed(), Seeds.of("eval"), Seeds.of(name), seed, 0, i),
+                    config.evalMatches(), i -> evalSeed(0, i),
                     config.minutes(), 1);
             advance(config.evalMatches(), "reference " + name);
             addRow(new ResultRow(name, seed + 1, 0, 0, r.wins(), r.draws(), r.losses(), r.goalsFor(), r.goalsAgainst(),

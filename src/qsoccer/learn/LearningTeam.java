@@ -55,8 +55,10 @@ public final class LearningTeam {
     private int matchesTrained;
     private double lastMae = Double.NaN;
     private double lastAgreement = Double.NaN;
-    private int lastTrainingExamples;
-    private long lastTrainNanos;
+    // The team's union of data is costly to count over 100,000+ entries and changes only
+    // between matches: counted once, then kept until the next match's learning.
+    private int countedKnowledge = -1;
+    private int countedStates;
 
     /** A team that knows nothing yet. */
     public LearningTeam(Variant variant, TeamSheet sheet, long seed) {
@@ -134,12 +136,18 @@ public final class LearningTeam {
         return p;
     }
 
+    /** A training match is about to change the tables: forget the counts of the last one. */
+    void tablesChanging() {
+        countedKnowledge = -1;
+    }
+
     /**
      * After a training match: with transfer, same-role learners merge their experience and each
      * continues from the merged data; then, with the network switch, the training set is filtered
      * (per role with transfer, per player without) and each network is retrained offline.
      */
     public void afterMatch() {
+        countedKnowledge = -1;
         for (Learner l : learners) {
             l.log.clear();
         }
@@ -189,7 +197,6 @@ public final class LearningTeam {
     }
 
     private void retrainNetworks() {
-        long t0 = System.nanoTime();
         double maeSum = 0;
         double agreeSum = 0;
         int examples = 0;
@@ -239,21 +246,25 @@ public final class LearningTeam {
         }
         lastMae = examples == 0 ? Double.NaN : maeSum / examples;
         lastAgreement = examples == 0 ? Double.NaN : agreeSum / examples;
-        lastTrainingExamples = examples;
-        lastTrainNanos = System.nanoTime() - t0;
     }
 
     /** Knowledge: distinct (inputs, action) data the team holds, over all its learners. */
     public int knowledge() {
-        return union().size();
+        count();
+        return countedKnowledge;
     }
 
     /** Training-set size: distinct input vectors the team holds, the size of a team-wide filter. */
     public int trainingSetSize() {
-        return union().states();
+        count();
+        return countedStates;
     }
 
-    private QTable union() {
+    /** Counts the union of the learners' data, if not counted since the last match. */
+    private void count() {
+        if (countedKnowledge >= 0) {
+            return;
+        }
         QTable u = new QTable();
         for (Learner l : learners) {
             l.table.forEach((in, a, f, q) -> {
@@ -262,7 +273,8 @@ public final class LearningTeam {
                 }
             });
         }
-        return u;
+        countedKnowledge = u.size();
+        countedStates = u.states();
     }
 
     /** Mean absolute error of the last retraining, weighted by examples (NaN without a network). */
@@ -273,16 +285,6 @@ public final class LearningTeam {
     /** Training-set agreement of the last retraining, weighted by examples (NaN without a network). */
     public double agreement() {
         return lastAgreement;
-    }
-
-    /** Examples in the last retraining (distinct training sets added up). */
-    public int lastTrainingExamples() {
-        return lastTrainingExamples;
-    }
-
-    /** Wall time of the last retraining (filter and networks), nanoseconds. */
-    public long lastTrainNanos() {
-        return lastTrainNanos;
     }
 
     /** After loading a model with transfer: each role's common start is its learners' (merged) data. */

@@ -123,9 +123,7 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
                 Learner taker = learnerOf(e.player());
                 if (taker != null && prev != e.player()) {
                     // The ball is his again: no earlier kick of his is waiting for an outcome.
-                    if (kickPending[taker.slot]) {
-                        kickPending[taker.slot] = false;
-                    }
+                    kickPending[taker.slot] = false;
                 }
                 if (prev < 0 || prev == e.player()) {
                     return;

@@ -31,6 +31,7 @@ public final class TrainingRun {
         }
         Simulation sim = new Simulation(team.sheet(), opponentSheet, minutes, seed, all);
         RewardTracker tracker = new RewardTracker(team, Side.HOME, sim);
+        team.tablesChanging();
         long t0 = System.nanoTime();
         sim.run();
         long t1 = System.nanoTime();

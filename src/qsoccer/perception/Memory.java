@@ -29,7 +29,6 @@ public final class Memory {
     double ballZ;
     double ballVx;
     double ballVy;
-    double perceivedAt = Double.NEGATIVE_INFINITY;
 
     /** An empty memory: nothing ever seen. */
     public Memory() {
@@ -45,7 +44,6 @@ public final class Memory {
         ballZ = 0;
         ballVx = 0;
         ballVy = 0;
-        perceivedAt = Double.NEGATIVE_INFINITY;
     }
 
     /** Remembered x of an object (world frame). */
@@ -98,11 +96,6 @@ public final class Memory {
         return sensor[obj] != NOT_SEEN;
     }
 
-    /** Time of the last perception. */
-    public double perceivedAt() {
-        return perceivedAt;
-    }
-
     /** Stores a sighting; used by the sensors and by constructed test situations. */
     public void see(int obj, double px, double py, double now, byte sense) {
         x[obj] = px;
@@ -121,6 +114,5 @@ public final class Memory {
     /** Forgets what the senses report now, keeping the remembered positions. */
     void startPerception(double now) {
         Arrays.fill(sensor, NOT_SEEN);
-        perceivedAt = now;
     }
 }
