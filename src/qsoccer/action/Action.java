@@ -16,7 +16,7 @@ public enum Action {
     MAN_TO_MAN(4, "Play man to man defense", Type.DEFENSIVE_MOVE, WithBall.NO),
     /** Mark the nearest known opponent tightly, on his line to the ball, to deny him a pass. */
     MARKING(5, "Marking opponent player", Type.DEFENSIVE_MOVE, WithBall.NO),
-    /** Defense type 1: press the ball carrier (run at the ball, stop 1 m short). */
+    /** Defense type 1: press the ball carrier: cut him off 1 m goal-side of where he is running. */
     DEFENSE_1(6, "Play defense type 1", Type.DEFENSIVE_MOVE, WithBall.NO),
     /** Defense type 2: hold the defensive line between ball and own goal at one's line's depth. */
     DEFENSE_2(7, "Play defense type 2", Type.DEFENSIVE_MOVE, WithBall.NO),

@@ -203,6 +203,51 @@ public final class ActionContext {
         return true;
     }
 
+    /**
+     * Whether no known opponent could step into a ground pass from p to (tx, ty): the room he
+     * needs grows along the lane, 1.5 m at the passer's feet plus 0.12 m per metre of travel,
+     * since the farther the ball has to roll the longer a defender has to reach it.
+     */
+    boolean laneSafe(Player p, double tx, double ty) {
+        Memory m = memories[p.index];
+        double now = now();
+        double lx = tx - p.x;
+        double ly = ty - p.y;
+        double len2 = Math.max(1e-9, lx * lx + ly * ly);
+        int first = oppFirst(p);
+        for (int j = first; j < first + Match.TEAM_SIZE; j++) {
+            if (!m.known(j, now)) {
+                continue;
+            }
+            double ox = m.x(j) - p.x;
+            double oy = m.y(j) - p.y;
+            double t = Math.max(0, Math.min(1, (ox * lx + oy * ly) / len2));
+            double along = t * Math.sqrt(len2);
+            double room = 1.5 + 0.12 * along;
+            if (Planar.dist2(ox, oy, t * lx, t * ly) < room * room) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /**
+     * Whether a ball played from p toward (tx, ty) and running on past it would cross p's own
+     * goal line near the goal mouth (within 2 m of a post): a miscontrolled back pass that way
+     * is an own goal, so passers avoid it.
+     */
+    static boolean towardOwnGoal(Player p, double tx, double ty) {
+        double gx = ownGoalX(p);
+        double dx = tx - p.x;
+        double dy = ty - p.y;
+        if (dx * (gx - p.x) <= 0 || Math.abs(dx) < 1e-9) {
+            return false;
+        }
+        double t = (gx - p.x) / dx;
+        double y = p.y + dy * t;
+        return Math.abs(y) < Pitch.GOAL_HALF_WIDTH + 2.0 && Math.abs(gx - p.x) < 40.0;
+    }
+
     // ---- Kicking ------------------------------------------------------------------------------
 
     /** Gaussian noise of standard deviation one. */
@@ -243,7 +288,7 @@ public final class ActionContext {
 
     /** Speed for a ground pass to arrive at distance d still rolling at a receivable pace. */
     double groundPassSpeed(double d) {
-        double arrival = 3.0 + 0.08 * d;
+        double arrival = 7.0 + 0.15 * d;
         return match.physics().groundSpeedToReach(d, arrival);
     }
 

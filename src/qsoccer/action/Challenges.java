@@ -3,6 +3,7 @@ package qsoccer.action;
 import qsoccer.geom.Planar;
 import qsoccer.match.Match;
 import qsoccer.match.Player;
+import qsoccer.perception.Memory;
 
 /** Behaviours of the interception actions (26-27): close in on the carrier, then tackle. */
 final class Challenges {
@@ -23,7 +24,11 @@ final class Challenges {
                 m.tackle(p.index, sliding, action.id());
                 return true;
             }
-            p.runTo(bx, by, p.topSpeed);
+            // Meet the ball where the carrier is taking it, not where it was.
+            Memory mem = c.memory(p.index);
+            double lead = Moves.interceptTime(p, bx, by, mem.ballVx(), mem.ballVy(), 0.0);
+            p.runTo(ActionContext.clampX(bx + mem.ballVx() * lead), ActionContext.clampY(by + mem.ballVy() * lead),
+                    p.topSpeed);
             return false;
         };
     }

@@ -151,11 +151,14 @@ final class Kicks {
             if (d < 4 || d > 30) {
                 score -= 40;
             }
-            if (!c.laneFree(p, tx, ty, 2.0)) {
+            if (!c.laneSafe(p, tx, ty)) {
                 score -= 25;
             }
             if (c.match().player(t).role == Role.GK) {
                 score -= 10;
+            }
+            if (ActionContext.towardOwnGoal(p, tx, ty)) {
+                score -= 50;
             }
             if (score > bestScore) {
                 bestScore = score;

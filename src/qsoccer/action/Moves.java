@@ -20,9 +20,27 @@ final class Moves {
         return Math.min(0.85, 0.3 + d / 25.0);
     }
 
-    /** Takes up a position at the speed it deserves; returns arrival. */
+    /** Within this distance of the believed ball a player taking up a position keeps his eyes on it. */
+    static final double WATCH_BALL_WITHIN = 20.0;
+
+    /**
+     * Takes up a position at the speed it deserves; returns arrival. Near the ball he side-steps
+     * or backpedals facing it, as defenders do, so that his sensors keep seeing the play.
+     */
     static boolean position(ActionContext c, Player p, double x, double y) {
-        return runTo(c, p, x, y, positioningShare(p, x, y));
+        double bx = c.ballX(p);
+        double by = c.ballY(p);
+        if (Planar.dist2(p.x, p.y, bx, by) > WATCH_BALL_WITHIN * WATCH_BALL_WITHIN) {
+            return runTo(c, p, x, y, positioningShare(p, x, y));
+        }
+        x = ActionContext.clampX(x);
+        y = ActionContext.clampY(y);
+        if (Planar.dist2(p.x, p.y, x, y) < 0.5 * 0.5) {
+            p.standFacingPoint(bx, by);
+            return true;
+        }
+        p.runToFacing(x, y, p.topSpeed * positioningShare(p, x, y), bx, by);
+        return false;
     }
 
     /** Runs to (x, y) at a share of top speed; on arrival turns to the ball. Returns arrival. */
@@ -185,26 +203,51 @@ final class Moves {
         if (c.match().controller() < 0) {
             return chase(c, p);
         }
-        // Close the carrier down where he is going, on his goal side.
+        // Close the carrier down where he is going, on his goal side: aim at the first point of the
+        // ball's believed run that he can reach in time, so a carrier running past is cut off, not
+        // followed.
         Memory m = c.memory(p.index);
         double bx = c.ballX(p);
         double by = c.ballY(p);
         double d = Planar.dist(p.x, p.y, bx, by);
-        double lead = Math.min(1.5, d / p.topSpeed);
+        if (d < 1.2) {
+            faceBall(c, p);
+            return false;
+        }
+        double lead = interceptTime(p, bx, by, m.ballVx(), m.ballVy(), 1.0);
         double px = bx + m.ballVx() * lead;
         double py = by + m.ballVy() * lead;
         double gx = ActionContext.ownGoalX(p) - px;
         double gy = -py;
         double g = Math.max(1e-6, Math.sqrt(gx * gx + gy * gy));
-        double tx = px + gx / g * 1.0;
-        double ty = py + gy / g * 1.0;
-        if (d < 1.2) {
-            faceBall(c, p);
-            return false;
-        }
-        p.runTo(ActionContext.clampX(tx), ActionContext.clampY(ty), p.topSpeed);
+        p.runTo(ActionContext.clampX(px + gx / g * 1.0), ActionContext.clampY(py + gy / g * 1.0), p.topSpeed);
         return false;
     };
+
+    /** Longest look-ahead of a pursuit, in seconds. */
+    static final double PURSUIT_HORIZON = 2.0;
+
+    /**
+     * The earliest time (0-2 s, in 0.1 s steps) at which p, running at top speed, can stand
+     * {@code offset} metres goal-side of a ball at (bx, by) moving at (vx, vy); the horizon if
+     * never. Aiming there meets a moving ball instead of trailing it.
+     */
+    static double interceptTime(Player p, double bx, double by, double vx, double vy, double offset) {
+        double gx = ActionContext.ownGoalX(p);
+        for (int k = 0; k <= 20; k++) {
+            double t = k * 0.1;
+            double px = bx + vx * t;
+            double py = by + vy * t;
+            double ox = gx - px;
+            double oy = -py;
+            double o = Math.max(1e-6, Math.sqrt(ox * ox + oy * oy));
+            double reach = p.topSpeed * Math.max(0, t - 0.2) + 0.3;
+            if (Planar.dist2(p.x, p.y, px + ox / o * offset, py + oy / o * offset) <= reach * reach) {
+                return t;
+            }
+        }
+        return PURSUIT_HORIZON;
+    }
 
     /**
      * 7: hold the line: on the ball-to-goal line at the depth of one's formation line, dropping

@@ -433,12 +433,12 @@ public final class Match {
             if (now < p.downUntil || now < p.noTouchUntil) {
                 continue;
             }
+            boolean keeperHands = isKeeperInOwnArea(p);
             if (passReceiver >= 0 && p.index != passReceiver && p.side == players[passReceiver].side
-                    && ball.speed() > LET_RUN_SPEED) {
-                // A pass meant for a teammate: let it run.
+                    && ball.speed() > LET_RUN_SPEED && !keeperHands) {
+                // A pass meant for a teammate: let it run (never past one's own keeper, though).
                 continue;
             }
-            boolean keeperHands = isKeeperInOwnArea(p);
             double reach = keeperHands ? keeperReach(p) : interceptReach(p);
             double t = Planar.closestT(p.x, p.y, prevBallX, prevBallY, ball.x, ball.y);
             double bx = prevBallX + t * (ball.x - prevBallX);
@@ -733,7 +733,8 @@ public final class Match {
     public boolean tackle(int i, boolean sliding, int actionId) {
         Player t = players[i];
         double now = time();
-        if (now < t.downUntil || controller < 0 || players[controller].side == t.side) {
+        // A beaten or just-robbed player needs his moment before he can challenge again.
+        if (now < t.downUntil || now < t.noTouchUntil || controller < 0 || players[controller].side == t.side) {
             return false;
         }
         Player c = players[controller];
@@ -767,6 +768,8 @@ public final class Match {
         }
         if (!sliding && rng.nextDouble() < 0.7) {
             controller = -1;
+            // The robbed carrier is off balance: he cannot win it straight back.
+            c.noTouchUntil = now + NO_TOUCH_AFTER_FAILED_TACKLE;
             takeControlAfterTackle(t, actionId);
             return true;
         }

@@ -113,6 +113,17 @@ public final class Player {
         facePoint = false;
     }
 
+    /** Asks to run to a point at a speed (m/s) while facing another point (side-steps and backpedals are slower). */
+    public void runToFacing(double tx, double ty, double speed, double px, double py) {
+        targetX = tx;
+        targetY = ty;
+        targetSpeed = speed;
+        faceFixed = false;
+        facePoint = true;
+        faceX = px;
+        faceY = py;
+    }
+
     /** Asks to stand where he is, turning to a heading. */
     public void standFacing(double headingRad) {
         targetX = x;

@@ -16,7 +16,11 @@ class RulePolicyTest {
     private final RulePolicy rule = new RulePolicy();
 
     private int choose(Role role, int... inputs) {
-        Decision d = new Decision(new SplittableRandom(1));
+        return chooseWith(1, role, inputs);
+    }
+
+    private int chooseWith(long seed, Role role, int... inputs) {
+        Decision d = new Decision(new SplittableRandom(seed));
         long bits = 0;
         for (int n : inputs) {
             bits = set(bits, n);
@@ -59,6 +63,33 @@ class RulePolicyTest {
     }
 
     @Test
+    void defenderUnderPressureInHisThirdClearsAndWithoutAPassGetsItAway() {
+        assertEquals(Action.LONG_PASS.id(), choose(Role.DEF, TEAM_HAS_BALL, I_HAVE_BALL, OBSTRUCTION,
+                IN_DEFENSIVE_THIRD, CAN_PASS));
+        assertEquals(Action.LONG_PASS.id(), choose(Role.DEF, TEAM_HAS_BALL, I_HAVE_BALL, IN_DEFENSIVE_THIRD));
+        // In midfield with a free teammate he builds up short.
+        assertEquals(Action.SHORT_PASS.id(), choose(Role.DEF, TEAM_HAS_BALL, I_HAVE_BALL, IN_MIDFIELD_THIRD,
+                CAN_PASS));
+        assertEquals(Action.LONG_PASS.id(), choose(Role.MID, TEAM_HAS_BALL, I_HAVE_BALL, OBSTRUCTION,
+                IN_DEFENSIVE_THIRD, CAN_PASS));
+    }
+
+    @Test
+    void attackerDribblesAtTheBoxOnlyInTheAttackingThird() {
+        assertEquals(Action.DRIBBLE.id(), choose(Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, IN_ATTACKING_THIRD,
+                CAN_PASS));
+        // Receiving in midfield he mixes runs with lay-offs.
+        int passes = 0;
+        for (int seed = 0; seed < 400; seed++) {
+            if (chooseWith(seed, Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, IN_MIDFIELD_THIRD, CAN_PASS)
+                    == Action.SHORT_PASS.id()) {
+                passes++;
+            }
+        }
+        assertTrue(passes > 120 && passes < 280, "lay-offs from midfield: " + passes + " of 400");
+    }
+
+    @Test
     void keeperNarrowsTheAngleAndDistributes() {
         assertEquals(Action.BLOCKING_SHOOT.id(), choose(Role.GK, OPPONENTS_HAVE_BALL, IN_OWN_PENALTY_AREA,
                 IN_DEFENSIVE_THIRD, BALL_IN_DEFENSIVE_THIRD, BALL_IN_SENSOR_2));
@@ -70,8 +101,18 @@ class RulePolicyTest {
 
     @Test
     void midfielderPlaysForwardWhenALaneIsFree() {
-        assertEquals(Action.THROUGH_PASS.id(), choose(Role.MID, TEAM_HAS_BALL, I_HAVE_BALL, IN_MIDFIELD_THIRD,
+        assertEquals(Action.THROUGH_PASS.id(), choose(Role.MID, TEAM_HAS_BALL, I_HAVE_BALL, IN_ATTACKING_THIRD,
                 CAN_PASS, CAN_THROUGH_PASS));
+        // In midfield the ball in behind is only an occasional choice: over many decisions it
+        // comes up now and then, and the short pass or the run is the rule.
+        int through = 0;
+        for (int seed = 0; seed < 400; seed++) {
+            if (chooseWith(seed, Role.MID, TEAM_HAS_BALL, I_HAVE_BALL, IN_MIDFIELD_THIRD, CAN_PASS,
+                    CAN_THROUGH_PASS) == Action.THROUGH_PASS.id()) {
+                through++;
+            }
+        }
+        assertTrue(through > 60 && through < 200, "through balls from midfield: " + through + " of 400");
         assertEquals(Action.SHORT_PASS.id(), choose(Role.MID, TEAM_HAS_BALL, I_HAVE_BALL, OBSTRUCTION,
                 IN_MIDFIELD_THIRD, CAN_PASS));
     }

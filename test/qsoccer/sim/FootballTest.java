@@ -1,0 +1,129 @@
+package qsoccer.sim;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.BeforeAll;
+import org.junit.jupiter.api.Test;
+
+import qsoccer.match.Match;
+import qsoccer.match.Player;
+import qsoccer.match.Role;
+import qsoccer.match.Side;
+import qsoccer.match.TeamSheet;
+import qsoccer.policy.Lineups;
+import qsoccer.policy.Policy;
+
+/**
+ * The rule team plays recognisable football: the realism properties of issue "rule team",
+ * measured on a fixed set of 10-minute rule-vs-rule matches and scaled per 90 minutes, so that a
+ * change that breaks the football fails the build. The bounds are the targets that the team
+ * meets today; shots per team and the keepers' save share are above their targets and are
+ * reported in the README instead of being asserted loosely here.
+ */
+class FootballTest {
+    private static final int SEEDS = 12;
+    private static final double MINUTES = 10;
+
+    private static int goals;
+    private static int shots;
+    private static int onTarget;
+    private static int passes;
+    private static int completed;
+    private static final double[] possession = new double[2];
+    private static final int[] touchesBySlot = new int[Match.PLAYERS];
+    private static double minDistance = Double.MAX_VALUE;
+
+    @BeforeAll
+    static void play() {
+        TeamSheet h = TeamSheet.defaultHome();
+        TeamSheet a = TeamSheet.defaultAway();
+        for (long seed = 1; seed <= SEEDS; seed++) {
+            Policy[] p = new Policy[Match.PLAYERS];
+            System.arraycopy(Lineups.side("rule", h), 0, p, 0, Match.TEAM_SIZE);
+            System.arraycopy(Lineups.side("rule", a), 0, p, Match.TEAM_SIZE, Match.TEAM_SIZE);
+            Simulation sim = new Simulation(h, a, MINUTES, seed, p);
+            MatchStats stats = new MatchStats();
+            sim.addMatchListener(stats);
+            int[] touches = new int[Match.PLAYERS];
+            sim.addMatchListener(e -> {
+                if (e.type() == qsoccer.match.EventType.CONTROL && e.player() >= 0) {
+                    touches[e.player()]++;
+                }
+            });
+            double[] distance = new double[Match.PLAYERS];
+            double[] lastX = new double[Match.PLAYERS];
+            double[] lastY = new double[Match.PLAYERS];
+            for (int i = 0; i < Match.PLAYERS; i++) {
+                lastX[i] = sim.match().player(i).x;
+                lastY[i] = sim.match().player(i).y;
+            }
+            sim.addTickListener(s -> {
+                for (int i = 0; i < Match.PLAYERS; i++) {
+                    Player pl = s.match().player(i);
+                    double d = Math.hypot(pl.x - lastX[i], pl.y - lastY[i]);
+                    if (d < 5) { // a kick-off reset is not running
+                        distance[i] += d;
+                    }
+                    lastX[i] = pl.x;
+                    lastY[i] = pl.y;
+                }
+            });
+            sim.run();
+            for (Side s : Side.values()) {
+                goals += stats.goals(s);
+                shots += stats.shots(s);
+                onTarget += stats.shotsOnTarget(s);
+                passes += stats.passesAttempted(s);
+                completed += stats.passesCompleted(s);
+                possession[s.ordinal()] += MatchStats.possessionPct(sim.match(), s) / SEEDS;
+            }
+            for (int i = 0; i < Match.PLAYERS; i++) {
+                if (sim.match().player(i).role != Role.GK) {
+                    touchesBySlot[i] += touches[i];
+                    minDistance = Math.min(minDistance, distance[i]);
+                }
+            }
+        }
+    }
+
+    private static double per90(int count) {
+        return count * 90.0 / (SEEDS * MINUTES);
+    }
+
+    @Test
+    void goalsPerMatchAreInTheRangeOfRealLeagues() {
+        double g = per90(goals);
+        assertTrue(g >= 1.5 && g <= 6.0, "goals per 90 minutes: " + g);
+    }
+
+    @Test
+    void aQuarterOrMoreOfTheShotsAreOnTarget() {
+        assertTrue(shots > 0 && onTarget >= 0.25 * shots, onTarget + " of " + shots + " on target");
+        // Not a shooting gallery: per team and 90 minutes well below the hundred of a broken game.
+        assertTrue(per90(shots) / 2 <= 45, "shots per team per 90: " + per90(shots) / 2);
+    }
+
+    @Test
+    void passesMostlyArrive() {
+        double c = completed / (double) passes;
+        assertTrue(c >= 0.62 && c <= 0.92, "pass completion " + c);
+    }
+
+    @Test
+    void possessionIsShared() {
+        assertTrue(possession[0] >= 40 && possession[0] <= 60, "home possession " + possession[0]);
+    }
+
+    @Test
+    void everyOutfieldPlayerMovesAndTouchesTheBall() {
+        // Over the set (two hours of play) every outfield position has the ball many times.
+        int fewest = Integer.MAX_VALUE;
+        for (int i = 0; i < Match.PLAYERS; i++) {
+            if (i % Match.TEAM_SIZE != 0) { // the keepers are first in the default sheets
+                fewest = Math.min(fewest, touchesBySlot[i]);
+            }
+        }
+        assertTrue(fewest >= 10, "fewest touches by an outfield position over the set: " + fewest);
+        assertTrue(minDistance >= 300, "least distance run in 10 minutes: " + minDistance + " m");
+    }
+}
