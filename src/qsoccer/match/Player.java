@@ -115,10 +115,7 @@ public final class Player {
 
     /** Asks to run to a point at a speed (m/s) while facing another point (side-steps and backpedals are slower). */
     public void runToFacing(double tx, double ty, double speed, double px, double py) {
-        targetX = tx;
-        targetY = ty;
-        targetSpeed = speed;
-        faceFixed = false;
+        runTo(tx, ty, speed);
         facePoint = true;
         faceX = px;
         faceY = py;
