@@ -22,6 +22,7 @@ import qsoccer.nn.Network;
 import qsoccer.perception.Inputs;
 import qsoccer.policy.Lineups;
 import qsoccer.policy.Policy;
+import qsoccer.replay.Recorder;
 import qsoccer.sim.MatchSeries;
 import qsoccer.sim.Seeds;
 import qsoccer.sim.Simulation;
@@ -153,9 +154,27 @@ public final class Benchmarks {
         sink.figure("matches_per_s_10min_2threads", String.format(java.util.Locale.ROOT, "%.2f", matches / (t2 / 1e9)));
         sink.figure("experiment_speedup_2threads", String.format(java.util.Locale.ROOT, "%.2f", t1 / t2));
         Map<String, String> extra = new LinkedHashMap<>();
+        extra.put("replay_write_mb_per_90min", String.format(java.util.Locale.ROOT, "%.2f", replayMb(scratch, home, away)));
         extra.put("heap_mb_experiment_quick", String.format(java.util.Locale.ROOT, "%.0f", quickHeap(scratch)));
         for (Map.Entry<String, String> e : extra.entrySet()) {
             sink.figure(e.getKey(), e.getValue());
+        }
+    }
+
+    /** Size in MB (10^6 bytes) of the replay file of a 90-minute rule-against-rule match. */
+    static double replayMb(Path scratch, TeamSheet home, TeamSheet away) {
+        Policy[] all = new Policy[Match.PLAYERS];
+        System.arraycopy(Lineups.side("rule", home), 0, all, 0, Match.TEAM_SIZE);
+        System.arraycopy(Lineups.side("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
+        Simulation sim = new Simulation(home, away, 90, 1, all);
+        Recorder recorder = Recorder.attach(sim, 1);
+        sim.run();
+        try {
+            Path file = Files.createTempFile(scratch, "bench", ".qsr");
+            recorder.write(file);
+            return Files.size(file) / 1e6;
+        } catch (java.io.IOException e) {
+            return Double.NaN;
         }
     }
 
