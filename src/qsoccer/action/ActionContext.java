@@ -189,20 +189,6 @@ public final class ActionContext {
         return Planar.dist(m.x(j), m.y(j), x, y);
     }
 
-    /** Whether no known opponent is within {@code clearance} of the segment from p to (tx, ty). */
-    boolean laneFree(Player p, double tx, double ty, double clearance) {
-        Memory m = memories[p.index];
-        double now = now();
-        double c2 = clearance * clearance;
-        int first = oppFirst(p);
-        for (int j = first; j < first + Match.TEAM_SIZE; j++) {
-            if (m.known(j, now) && Planar.segmentDist2(m.x(j), m.y(j), p.x, p.y, tx, ty) < c2) {
-                return false;
-            }
-        }
-        return true;
-    }
-
     /**
      * Whether no known opponent could step into a ground pass from p to (tx, ty): the room he
      * needs grows along the lane, 1.5 m at the passer's feet plus 0.12 m per metre of travel,

@@ -28,18 +28,16 @@ final class Moves {
      * or backpedals facing it, as defenders do, so that his sensors keep seeing the play.
      */
     static boolean position(ActionContext c, Player p, double x, double y) {
-        double bx = c.ballX(p);
-        double by = c.ballY(p);
-        if (Planar.dist2(p.x, p.y, bx, by) > WATCH_BALL_WITHIN * WATCH_BALL_WITHIN) {
-            return runTo(c, p, x, y, positioningShare(p, x, y));
-        }
         x = ActionContext.clampX(x);
         y = ActionContext.clampY(y);
-        if (Planar.dist2(p.x, p.y, x, y) < 0.5 * 0.5) {
-            p.standFacingPoint(bx, by);
+        if (runTo(c, p, x, y, positioningShare(p, x, y))) {
             return true;
         }
-        p.runToFacing(x, y, p.topSpeed * positioningShare(p, x, y), bx, by);
+        double bx = c.ballX(p);
+        double by = c.ballY(p);
+        if (Planar.dist2(p.x, p.y, bx, by) <= WATCH_BALL_WITHIN * WATCH_BALL_WITHIN) {
+            p.runToFacing(p.targetX, p.targetY, p.targetSpeed, bx, by);
+        }
         return false;
     }
 
@@ -224,18 +222,20 @@ final class Moves {
         return false;
     };
 
-    /** Longest look-ahead of a pursuit, in seconds. */
+    /** Longest look-ahead of a pursuit, and its step, in seconds. */
     static final double PURSUIT_HORIZON = 2.0;
+    static final double PURSUIT_STEP = 0.1;
 
     /**
-     * The earliest time (0-2 s, in 0.1 s steps) at which p, running at top speed, can stand
+     * The earliest time (0 to the horizon, in steps) at which p, running at top speed, can stand
      * {@code offset} metres goal-side of a ball at (bx, by) moving at (vx, vy); the horizon if
      * never. Aiming there meets a moving ball instead of trailing it.
      */
     static double interceptTime(Player p, double bx, double by, double vx, double vy, double offset) {
         double gx = ActionContext.ownGoalX(p);
-        for (int k = 0; k <= 20; k++) {
-            double t = k * 0.1;
+        int steps = (int) Math.round(PURSUIT_HORIZON / PURSUIT_STEP);
+        for (int k = 0; k <= steps; k++) {
+            double t = k * PURSUIT_STEP;
             double px = bx + vx * t;
             double py = by + vy * t;
             double ox = gx - px;

@@ -163,10 +163,7 @@ public final class Benchmarks {
 
     /** Size in MB (10^6 bytes) of the replay file of a 90-minute rule-against-rule match. */
     static double replayMb(Path scratch, TeamSheet home, TeamSheet away) {
-        Policy[] all = new Policy[Match.PLAYERS];
-        System.arraycopy(Lineups.side("rule", home), 0, all, 0, Match.TEAM_SIZE);
-        System.arraycopy(Lineups.side("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
-        Simulation sim = new Simulation(home, away, 90, 1, all);
+        Simulation sim = new Simulation(home, away, 90, 1, both(Lineups.side("rule", home), Lineups.side("rule", away)));
         Recorder recorder = Recorder.attach(sim, 1);
         sim.run();
         try {

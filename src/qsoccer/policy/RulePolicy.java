@@ -79,7 +79,7 @@ public final class RulePolicy implements Policy {
 
     static RuleTable midfielder() {
         return RuleTable.forRole("MID")
-                                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, CLEAR_FOR_SHOOT).play("shoot in the box when clear", NORMAL_SHOOT)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, CLEAR_FOR_SHOOT).play("shoot in the box when clear", NORMAL_SHOOT)
                 .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_LONG_SHOT_AREA, CLEAR_FOR_SHOOT).sometimes(0.03)
                     .play("now and then, shoot from distance", LONG_SHOOT)
                 .when(I_HAVE_BALL, IN_CENTERING_AREA, TEAMMATE_IN_OPPONENT_AREA).play("cross it into the box", CENTERING)
@@ -105,7 +105,7 @@ public final class RulePolicy implements Policy {
 
     static RuleTable attacker() {
         return RuleTable.forRole("ATT")
-                                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, CLEAR_FOR_SHOOT).play("shoot in the box when clear", NORMAL_SHOOT)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, CLEAR_FOR_SHOOT).play("shoot in the box when clear", NORMAL_SHOOT)
                 .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA).sometimes(0.1).play("now and then, shoot through traffic", NORMAL_SHOOT)
                 .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_LONG_SHOT_AREA, CLEAR_FOR_SHOOT).sometimes(0.03)
                     .play("now and then, shoot from distance", LONG_SHOOT)
