@@ -20,7 +20,7 @@ public enum Action {
     DEFENSE_1(6, "Play defense type 1", Type.DEFENSIVE_MOVE, WithBall.NO),
     /** Defense type 2: hold the defensive line between ball and own goal at one's line's depth. */
     DEFENSE_2(7, "Play defense type 2", Type.DEFENSIVE_MOVE, WithBall.NO),
-    /** Defense type 3: cover the space 7 m behind the teammate nearest the ball. */
+    /** Defense type 3: cover behind the pressing teammate, on the ball's line to the own goal. */
     DEFENSE_3(8, "Play defense type 3", Type.DEFENSIVE_MOVE, WithBall.NO),
     /** Without the ball run to intercept it; with it, shield it from the nearest opponent. */
     CHASE_BALL(9, "Chase ball", Type.ATTACKING_MOVE, WithBall.EITHER),

@@ -218,6 +218,33 @@ public final class ActionContext {
     }
 
     /**
+     * Whether a known opponent stands in the first 6 m of the line from p toward (tx, ty),
+     * within 1.5 m of it: a lofted ball is still low there and hits him.
+     */
+    boolean blockedAtTheFoot(Player p, double tx, double ty) {
+        Memory m = memories[p.index];
+        double now = now();
+        double lx = tx - p.x;
+        double ly = ty - p.y;
+        double len = Math.max(1e-9, Math.sqrt(lx * lx + ly * ly));
+        double ux = lx / len;
+        double uy = ly / len;
+        int first = oppFirst(p);
+        for (int j = first; j < first + Match.TEAM_SIZE; j++) {
+            if (!m.known(j, now)) {
+                continue;
+            }
+            double ox = m.x(j) - p.x;
+            double oy = m.y(j) - p.y;
+            double along = ox * ux + oy * uy;
+            if (along > 0 && along < 6.0 && Math.abs(ox * uy - oy * ux) < 1.5) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
      * Whether a ball played from p toward (tx, ty) and running on past it would cross p's own
      * goal line near the goal mouth (within 2 m of a post): a miscontrolled back pass that way
      * is an own goal, so passers avoid it.
@@ -244,7 +271,8 @@ public final class ActionContext {
     /**
      * Kicks the ball toward a bearing with a speed and elevation, after adding the execution noise
      * that the two skills shrink: direction (0.6 to 7 degrees), power (3 % to 13 %), scaled by
-     * Consistence, and worse the further the kick is from where the player faces.
+     * Consistence, worse the further the kick is from where the player faces and the nearer it
+     * is struck to his hardest (0.6 to 1.4 times).
      */
     boolean kick(Player p, double bearing, double speed, double elevation, double spin,
                  Skill accuracy, Skill power, Action action, EventType type) {
@@ -254,7 +282,9 @@ public final class ActionContext {
         // Kicking across the body, on the run, or with an opponent at one's back is harder.
         double awkward = (1.0 + off / Math.PI * 1.5) * (1.0 + 0.5 * p.speed() / p.topSpeed)
                 * (opponentGap(p, p.x, p.y) < PRESSURE_DISTANCE ? 1.5 : 1.0);
-        double dirSigma = Angles.rad(0.6 + 6.4 * (1 - acc)) * p.noiseScale * awkward;
+        // Power costs accuracy: a ball struck near one's hardest strays more than a firm pass.
+        double effort = 0.6 + 0.8 * Math.min(1.0, speed / maxKickSpeed(p));
+        double dirSigma = Angles.rad(0.6 + 6.4 * (1 - acc)) * p.noiseScale * awkward * effort;
         double powSigma = (0.03 + 0.10 * (1 - pow)) * p.noiseScale;
         double dir = bearing + gauss() * dirSigma;
         double el = Math.max(0, elevation + gauss() * dirSigma * 0.6);

@@ -125,6 +125,9 @@ final class Kicks {
             }
             double d = Planar.dist(p.x, p.y, m.x(t), m.y(t));
             double score = s * m.x(t) + (d >= 20 ? 100 : 0) + 0.5 * Math.min(10, c.opponentGap(p, m.x(t), m.y(t)));
+            if (c.blockedAtTheFoot(p, m.x(t), m.y(t))) {
+                score -= 60;
+            }
             if (score > bestScore) {
                 bestScore = score;
                 best = t;

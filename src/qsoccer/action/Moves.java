@@ -285,27 +285,25 @@ final class Moves {
         return deepest;
     }
 
-    /** 8: cover 7 m behind the teammate nearest the ball, toward the own goal. */
+    /**
+     * 8: cover the space behind the teammate nearest the ball: on the ball's line to the own
+     * goal centre, 5 m farther from the ball than he is (at most 60 % of the way to goal), so
+     * the cover stands in the shooting lane a carrier who beats the press would use.
+     */
     static final Behaviour DEFENSE_3 = (c, p) -> {
         double bx = c.ballX(p);
         double by = c.ballY(p);
         int t = c.nearestKnownTeammate(p, bx, by);
-        double px;
-        double py;
-        if (t < 0) {
-            px = bx;
-            py = by;
-        } else {
+        double behind = 5.0;
+        if (t >= 0) {
             Memory m = c.memory(p.index);
-            px = m.x(t);
-            py = m.y(t);
+            behind += Planar.dist(m.x(t), m.y(t), bx, by);
         }
-        double gx = ActionContext.ownGoalX(p);
-        double dx = gx - px;
-        double dy = -py;
+        double dx = ActionContext.ownGoalX(p) - bx;
+        double dy = -by;
         double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
-        double k = Math.min(7.0, d * 0.6) / d;
-        position(c, p, px + dx * k, py + dy * k);
+        double k = Math.min(behind, d * 0.6) / d;
+        position(c, p, bx + dx * k, by + dy * k);
         return false;
     };
 

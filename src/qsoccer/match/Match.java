@@ -41,6 +41,8 @@ public final class Match {
     static final double BEATEN_PAUSE = 0.4;
     // Teammates of a pass's receiver leave it alone while it moves faster than this.
     static final double LET_RUN_SPEED = 4.0;
+    /** How fast a keeper can shift across his goal while a shot is in flight, in m/s. */
+    static final double KEEPER_STEP_SPEED = 1.5;
 
     private final Player[] players = new Player[PLAYERS];
     private final TeamSheet[] sheets = new TeamSheet[2];
@@ -439,7 +441,9 @@ public final class Match {
                 // A pass meant for a teammate: let it run (never past one's own keeper, though).
                 continue;
             }
-            double reach = keeperHands ? keeperReach(p) : interceptReach(p);
+            // The intended receiver expects the ball and meets it with his full reach; anyone
+            // else has to react to it, which a fast ball does not allow.
+            double reach = keeperHands ? keeperReach(p) : p.index == passReceiver ? p.footReach : interceptReach(p);
             double t = Planar.closestT(p.x, p.y, prevBallX, prevBallY, ball.x, ball.y);
             double bx = prevBallX + t * (ball.x - prevBallX);
             double by = prevBallY + t * (ball.y - prevBallY);
@@ -582,7 +586,9 @@ public final class Match {
         double y = ball.y + ball.vy * t;
         double limit = Pitch.GOAL_HALF_WIDTH + 0.5;
         y = Math.max(-limit, Math.min(limit, y));
-        k.runTo(k.x, y, k.topSpeed);
+        // With the ball in flight there is time for a step or two, not a run: the dive
+        // (his reach) covers the rest.
+        k.runTo(k.x, y, KEEPER_STEP_SPEED);
     }
 
     /**

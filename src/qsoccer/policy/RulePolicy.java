@@ -79,12 +79,17 @@ public final class RulePolicy implements Policy {
 
     static RuleTable midfielder() {
         return RuleTable.forRole("MID")
-                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, CLEAR_FOR_SHOOT).play("shoot in the box when clear", NORMAL_SHOOT)
+                .when(I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA).unless(OBSTRUCTION).sometimes(0.5)
+                    .play("unchallenged in the box, take it closer", DRIBBLE)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, IN_CENTRE_AREA, CLEAR_FOR_SHOOT)
+                    .play("shoot from the middle of the box when clear", NORMAL_SHOOT)
                 .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_LONG_SHOT_AREA, CLEAR_FOR_SHOOT).sometimes(0.03)
                     .play("now and then, shoot from distance", LONG_SHOOT)
                 .when(I_HAVE_BALL, IN_CENTERING_AREA, TEAMMATE_IN_OPPONENT_AREA).play("cross it into the box", CENTERING)
                 .when(I_HAVE_BALL, CAN_THROUGH_PASS, IN_ATTACKING_THIRD).play("slide a through ball", THROUGH_PASS)
                 .when(I_HAVE_BALL, IN_DEFENSIVE_THIRD, OBSTRUCTION).play("clear it under pressure", LONG_PASS)
+                .when(I_HAVE_BALL, IN_DEFENSIVE_THIRD, CAN_PASS).play("no risks in our third: pass it simply", SHORT_PASS)
+                .when(I_HAVE_BALL, IN_DEFENSIVE_THIRD).play("no risks in our third: get it away", LONG_PASS)
                 .when(I_HAVE_BALL, CAN_PASS, OBSTRUCTION).play("pass out of pressure", SHORT_PASS)
                 .when(I_HAVE_BALL, CAN_THROUGH_PASS).sometimes(0.3).play("now and then, a ball in behind", THROUGH_PASS)
                 .when(I_HAVE_BALL).unless(OBSTRUCTION).sometimes(0.6).play("drive forward into space", DRIBBLE)
@@ -105,7 +110,10 @@ public final class RulePolicy implements Policy {
 
     static RuleTable attacker() {
         return RuleTable.forRole("ATT")
-                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, CLEAR_FOR_SHOOT).play("shoot in the box when clear", NORMAL_SHOOT)
+                .when(I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA).unless(OBSTRUCTION).sometimes(0.5)
+                    .play("unchallenged in the box, take it closer", DRIBBLE)
+                .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, IN_CENTRE_AREA, CLEAR_FOR_SHOOT)
+                    .play("shoot from the middle of the box when clear", NORMAL_SHOOT)
                 .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA).sometimes(0.1).play("now and then, shoot through traffic", NORMAL_SHOOT)
                 .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_LONG_SHOT_AREA, CLEAR_FOR_SHOOT).sometimes(0.03)
                     .play("now and then, shoot from distance", LONG_SHOOT)

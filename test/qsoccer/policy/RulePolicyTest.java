@@ -36,8 +36,30 @@ class RulePolicyTest {
 
     @Test
     void attackerInRangeAndClearShoots() {
-        assertEquals(Action.NORMAL_SHOOT.id(), choose(Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, CLOSE_TO_BALL,
-                IN_OPPONENT_PENALTY_AREA, IN_ATTACKING_THIRD, CAN_SHOOT, IN_SHOOTING_RANGE, CLEAR_FOR_SHOOT));
+        // A defender closing in: shoot now.
+        assertEquals(Action.NORMAL_SHOOT.id(), choose(Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, CLOSE_TO_BALL, OBSTRUCTION,
+                IN_OPPONENT_PENALTY_AREA, IN_CENTRE_AREA, IN_ATTACKING_THIRD, CAN_SHOOT, IN_SHOOTING_RANGE,
+                CLEAR_FOR_SHOOT));
+        // Unchallenged he often takes it a step closer first, and otherwise shoots.
+        int shots = 0;
+        int closer = 0;
+        for (int seed = 0; seed < 400; seed++) {
+            int a = chooseWith(seed, Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA, IN_CENTRE_AREA,
+                    IN_ATTACKING_THIRD, CAN_SHOOT, IN_SHOOTING_RANGE, CLEAR_FOR_SHOOT);
+            shots += a == Action.NORMAL_SHOOT.id() ? 1 : 0;
+            closer += a == Action.DRIBBLE.id() ? 1 : 0;
+        }
+        assertEquals(400, shots + closer);
+        assertTrue(shots > 140 && shots < 260, "shots " + shots + " of 400");
+        // Wide in the box, at a poor angle, he shoots only now and then.
+        int wide = 0;
+        for (int seed = 0; seed < 400; seed++) {
+            if (chooseWith(seed, Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, OBSTRUCTION, IN_OPPONENT_PENALTY_AREA,
+                    IN_ATTACKING_THIRD, CAN_SHOOT, IN_SHOOTING_RANGE, CLEAR_FOR_SHOOT) == Action.NORMAL_SHOOT.id()) {
+                wide++;
+            }
+        }
+        assertTrue(wide < 80, "wide shots " + wide + " of 400");
         // Facing away from goal in the box he turns to it first.
         assertEquals(Action.TURNING.id(), choose(Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA,
                 IN_ATTACKING_THIRD, IN_SHOOTING_RANGE, CLEAR_FOR_SHOOT));

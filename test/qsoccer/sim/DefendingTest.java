@@ -6,9 +6,7 @@ import org.junit.jupiter.api.Test;
 
 import qsoccer.action.Action;
 import qsoccer.match.Match;
-import qsoccer.match.Player;
 import qsoccer.match.TeamSheet;
-import qsoccer.policy.Decision;
 import qsoccer.policy.Policy;
 import qsoccer.policy.RulePolicy;
 
@@ -21,39 +19,18 @@ class DefendingTest {
     private static final int CARRIER = 9;   // home attacker in the default sheet
     private static final int DEFENDER = 12; // away defender
 
-    /** Always the given action when legal, else turn to the ball. */
-    private static Policy always(Action a) {
-        return new Policy() {
-            @Override
-            public int choose(Decision d) {
-                return Action.inMask(d.legalMask, a.id()) ? a.id() : Action.TURN_TO_BALL.id();
-            }
-
-            @Override
-            public String name() {
-                return "always-" + a;
-            }
-        };
-    }
-
     /** Share of runs from x = -20 in which the carrier loses the ball before x = 38 or 15 s. */
     private static double robbedShare(double dx, double dy, int trials) {
         int robbed = 0;
         for (int seed = 1; seed <= trials; seed++) {
-            Policy[] p = new Policy[Match.PLAYERS];
-            for (int i = 0; i < Match.PLAYERS; i++) {
-                p[i] = always(Action.TURN_TO_BALL);
-            }
-            p[CARRIER] = always(Action.DRIBBLE);
+            Policy[] p = Drills.bystanders();
+            p[CARRIER] = Drills.always(Action.DRIBBLE);
             p[DEFENDER] = new RulePolicy();
             Simulation sim = new Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 90, seed, p);
             Match m = sim.match();
-            // Everybody else stands out of play along the touchlines.
-            for (int i = 0; i < Match.PLAYERS; i++) {
-                park(m.player(i), -50 + (i % Match.TEAM_SIZE) * 1.2, i < Match.TEAM_SIZE ? -36 : 36, 0);
-            }
-            park(m.player(CARRIER), -20, 0, 0);
-            park(m.player(DEFENDER), -20 + dx, dy, Math.PI);
+            Drills.clearThePitch(m);
+            Drills.park(m.player(CARRIER), -20, 0, 0);
+            Drills.park(m.player(DEFENDER), -20 + dx, dy, Math.PI);
             m.giveBall(CARRIER);
             double start = m.time();
             while (m.time() - start < 15 && m.player(CARRIER).x < 38) {
@@ -65,17 +42,6 @@ class DefendingTest {
             }
         }
         return robbed / (double) trials;
-    }
-
-    private static void park(Player p, double x, double y, double heading) {
-        p.x = x;
-        p.y = y;
-        p.vx = 0;
-        p.vy = 0;
-        p.heading = heading;
-        p.targetX = x;
-        p.targetY = y;
-        p.targetSpeed = 0;
     }
 
     @Test

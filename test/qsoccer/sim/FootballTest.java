@@ -16,12 +16,10 @@ import qsoccer.policy.Policy;
 /**
  * The rule team plays recognisable football: the realism properties of issue "rule team",
  * measured on a fixed set of 10-minute rule-vs-rule matches and scaled per 90 minutes, so that a
- * change that breaks the football fails the build. The bounds are the targets that the team
- * meets today; shots per team and the keepers' save share are above their targets and are
- * reported in the README instead of being asserted loosely here.
+ * change that breaks the football fails the build. The bounds are the issue's targets.
  */
 class FootballTest {
-    private static final int SEEDS = 12;
+    private static final int SEEDS = 24;
     private static final double MINUTES = 10;
 
     private static int goals;
@@ -93,20 +91,26 @@ class FootballTest {
     @Test
     void goalsPerMatchAreInTheRangeOfRealLeagues() {
         double g = per90(goals);
-        assertTrue(g >= 1.5 && g <= 6.0, "goals per 90 minutes: " + g);
+        assertTrue(g >= 1.5 && g <= 5.0, "goals per 90 minutes: " + g);
     }
 
     @Test
-    void aQuarterOrMoreOfTheShotsAreOnTarget() {
-        assertTrue(shots > 0 && onTarget >= 0.25 * shots, onTarget + " of " + shots + " on target");
-        // Not a shooting gallery: per team and 90 minutes well below the hundred of a broken game.
-        assertTrue(per90(shots) / 2 <= 45, "shots per team per 90: " + per90(shots) / 2);
+    void shotsAreFewEnoughAndAQuarterOrMoreOnTarget() {
+        double perTeam = per90(shots) / 2;
+        assertTrue(perTeam >= 6 && perTeam <= 25, "shots per team per 90: " + perTeam);
+        assertTrue(onTarget >= 0.25 * shots, onTarget + " of " + shots + " on target");
+    }
+
+    @Test
+    void keepersSaveMostButNotAllShotsOnTarget() {
+        double saved = (onTarget - goals) / (double) onTarget;
+        assertTrue(saved >= 0.40 && saved <= 0.85, "share of shots on target saved: " + saved);
     }
 
     @Test
     void passesMostlyArrive() {
         double c = completed / (double) passes;
-        assertTrue(c >= 0.62 && c <= 0.92, "pass completion " + c);
+        assertTrue(c >= 0.65 && c <= 0.92, "pass completion " + c);
     }
 
     @Test
@@ -116,7 +120,7 @@ class FootballTest {
 
     @Test
     void everyOutfieldPlayerMovesAndTouchesTheBall() {
-        // Over the set (two hours of play) every outfield position has the ball many times.
+        // Over the set (four hours of play) every outfield position has the ball many times.
         int fewest = Integer.MAX_VALUE;
         for (int i = 0; i < Match.PLAYERS; i++) {
             if (i % Match.TEAM_SIZE != 0) { // the keepers are first in the default sheets
