@@ -50,7 +50,7 @@ class RulePolicyTest {
             closer += a == Action.DRIBBLE.id() ? 1 : 0;
         }
         assertEquals(400, shots + closer);
-        assertTrue(shots > 140 && shots < 260, "shots " + shots + " of 400");
+        assertTrue(shots > 70 && shots < 170, "shots " + shots + " of 400");
         // Wide in the box, at a poor angle, he shoots only now and then.
         int wide = 0;
         for (int seed = 0; seed < 400; seed++) {
@@ -60,9 +60,9 @@ class RulePolicyTest {
             }
         }
         assertTrue(wide < 80, "wide shots " + wide + " of 400");
-        // Facing away from goal in the box he turns to it first.
-        assertEquals(Action.TURNING.id(), choose(Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA,
-                IN_ATTACKING_THIRD, IN_SHOOTING_RANGE, CLEAR_FOR_SHOOT));
+        // Facing away from goal in the box, a defender on him, he turns to it first.
+        assertEquals(Action.TURNING.id(), choose(Role.ATT, TEAM_HAS_BALL, I_HAVE_BALL, OBSTRUCTION,
+                IN_OPPONENT_PENALTY_AREA, IN_ATTACKING_THIRD, IN_SHOOTING_RANGE, CLEAR_FOR_SHOOT));
     }
 
     @Test

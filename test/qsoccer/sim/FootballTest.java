@@ -19,7 +19,7 @@ import qsoccer.policy.Policy;
  * change that breaks the football fails the build. The bounds are the issue's targets.
  */
 class FootballTest {
-    private static final int SEEDS = 24;
+    private static final int SEEDS = 48;
     private static final double MINUTES = 10;
 
     private static int goals;
@@ -120,7 +120,7 @@ class FootballTest {
 
     @Test
     void everyOutfieldPlayerMovesAndTouchesTheBall() {
-        // Over the set (four hours of play) every outfield position has the ball many times.
+        // Over the set (eight hours of play) every outfield position has the ball many times.
         int fewest = Integer.MAX_VALUE;
         for (int i = 0; i < Match.PLAYERS; i++) {
             if (i % Match.TEAM_SIZE != 0) { // the keepers are first in the default sheets
