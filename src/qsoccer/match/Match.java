@@ -41,6 +41,10 @@ public final class Match {
     static final double BEATEN_PAUSE = 0.4;
     // Teammates of a pass's receiver leave it alone while it moves faster than this.
     static final double LET_RUN_SPEED = 4.0;
+    /** Below this height a pass in flight counts as rolling, and its path is read from its motion. */
+    static final double PASS_ROLLING_HEIGHT = 0.3;
+    /** A rolling pass slower than this (m/s) is over: the receiver stops running to its path. */
+    static final double PASS_DEAD_SPEED = 1.0;
     /** How fast a keeper can shift across his goal while a shot is in flight, in m/s. */
     static final double KEEPER_STEP_SPEED = 1.5;
 
@@ -605,9 +609,24 @@ public final class Match {
         if (time() < r.downUntil) {
             return;
         }
-        double t = Planar.closestT(r.x, r.y, ball.x, ball.y, passEndX, passEndY);
-        double tx = ball.x + t * (passEndX - ball.x);
-        double ty = ball.y + t * (passEndY - ball.y);
+        double endX = passEndX;
+        double endY = passEndY;
+        if (ball.z < PASS_ROLLING_HEIGHT) {
+            // On the ground the path is where the ball now rolls, which a bounce off a wall or a
+            // deflection may have changed; a ball that has all but stopped is no pass any more,
+            // just a loose ball for whoever goes for it.
+            double h = Math.sqrt(ball.vx * ball.vx + ball.vy * ball.vy);
+            if (h < PASS_DEAD_SPEED) {
+                passReceiver = -1;
+                return;
+            }
+            double d = physics.rollingDistance(h);
+            endX = Math.max(-Pitch.HALF_LENGTH, Math.min(Pitch.HALF_LENGTH, ball.x + ball.vx / h * d));
+            endY = Math.max(-Pitch.HALF_WIDTH, Math.min(Pitch.HALF_WIDTH, ball.y + ball.vy / h * d));
+        }
+        double t = Planar.closestT(r.x, r.y, ball.x, ball.y, endX, endY);
+        double tx = ball.x + t * (endX - ball.x);
+        double ty = ball.y + t * (endY - ball.y);
         r.runTo(tx, ty, r.topSpeed);
     }
 

@@ -79,7 +79,7 @@ public final class RulePolicy implements Policy {
 
     static RuleTable midfielder() {
         return RuleTable.forRole("MID")
-                .when(I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA).unless(OBSTRUCTION).sometimes(0.7)
+                .when(I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA).unless(OBSTRUCTION).sometimes(0.85)
                     .play("unchallenged in the box, take it closer", DRIBBLE)
                 .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, IN_CENTRE_AREA, CLEAR_FOR_SHOOT)
                     .play("shoot from the middle of the box when clear", NORMAL_SHOOT)
@@ -110,7 +110,7 @@ public final class RulePolicy implements Policy {
 
     static RuleTable attacker() {
         return RuleTable.forRole("ATT")
-                .when(I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA).unless(OBSTRUCTION).sometimes(0.7)
+                .when(I_HAVE_BALL, IN_OPPONENT_PENALTY_AREA).unless(OBSTRUCTION).sometimes(0.85)
                     .play("unchallenged in the box, take it closer", DRIBBLE)
                 .when(I_HAVE_BALL, CAN_SHOOT, IN_OPPONENT_PENALTY_AREA, IN_CENTRE_AREA, CLEAR_FOR_SHOOT)
                     .play("shoot from the middle of the box when clear", NORMAL_SHOOT)

@@ -50,7 +50,7 @@ class RulePolicyTest {
             closer += a == Action.DRIBBLE.id() ? 1 : 0;
         }
         assertEquals(400, shots + closer);
-        assertTrue(shots > 70 && shots < 170, "shots " + shots + " of 400");
+        assertTrue(shots > 25 && shots < 100, "shots " + shots + " of 400");
         // Wide in the box, at a poor angle, he shoots only now and then.
         int wide = 0;
         for (int seed = 0; seed < 400; seed++) {

@@ -29,6 +29,7 @@ class FootballTest {
     private static int completed;
     private static final double[] possession = new double[2];
     private static final int[] touchesBySlot = new int[Match.PLAYERS];
+    private static double longestDeadBall;
     private static double minDistance = Double.MAX_VALUE;
 
     @BeforeAll
@@ -55,7 +56,11 @@ class FootballTest {
                 lastX[i] = sim.match().player(i).x;
                 lastY[i] = sim.match().player(i).y;
             }
+            double[] deadBall = new double[1];
             sim.addTickListener(s -> {
+                Match m = s.match();
+                deadBall[0] = m.controller() < 0 && m.ball().speed() < 0.05 ? deadBall[0] + Match.DT : 0;
+                longestDeadBall = Math.max(longestDeadBall, deadBall[0]);
                 for (int i = 0; i < Match.PLAYERS; i++) {
                     Player pl = s.match().player(i);
                     double d = Math.hypot(pl.x - lastX[i], pl.y - lastY[i]);
@@ -105,6 +110,13 @@ class FootballTest {
     void keepersSaveMostButNotAllShotsOnTarget() {
         double saved = (onTarget - goals) / (double) onTarget;
         assertTrue(saved >= 0.40 && saved <= 0.85, "share of shots on target saved: " + saved);
+    }
+
+    @Test
+    void aLooseBallAtRestIsSoonFetched() {
+        // Nobody may leave it lying: a receiver once stood for 40 minutes by a pass that had
+        // died against the wall, and his teammates left it to him.
+        assertTrue(longestDeadBall < 20, "a loose ball lay at rest for " + longestDeadBall + " s");
     }
 
     @Test
