@@ -37,6 +37,11 @@ public final class QTable {
     private double[] q;
     private LongIndex states;
     private int[] seen;
+    // The pairs changed since the last clearChanged(), in order of first change, with a mark per
+    // dense index so that each is listed once: knowledge transfer merges only what a match added.
+    private int[] changed;
+    private int changedCount;
+    private boolean[] isChanged;
 
     /** An empty table. */
     public QTable() {
@@ -129,6 +134,7 @@ public final class QTable {
         // The running-mean form of (1-a)Q + a*target with a = 1/(1+v): the same value, one rounding.
         q[i] += (target - q[i]) / (v + 1);
         visits[i] = v + 1;
+        markChanged(i);
     }
 
     /** Sets the datum of (inputs, action), replacing any, e.g. from a file. */
@@ -137,6 +143,7 @@ public final class QTable {
         int i = slot(inputs, action);
         visits[i] = frequency;
         q[i] = averageReward;
+        markChanged(i);
     }
 
     /**
@@ -152,6 +159,43 @@ public final class QTable {
         // the values agree: a pair that one table alone holds survives a merge bit for bit.
         q[i] = v == 0 ? averageReward : q[i] + (averageReward - q[i]) * frequency / total;
         visits[i] = total;
+        markChanged(i);
+    }
+
+    /** The number of pairs changed (updated, put or absorbed) since the last {@link #clearChanged}. */
+    public int changedCount() {
+        return changedCount;
+    }
+
+    /**
+     * Visits the pairs changed since the last {@link #clearChanged}, in the order they were first
+     * changed (not sorted); the visitor must not modify this table.
+     */
+    public void forEachChanged(Visitor visitor) {
+        for (int c = 0; c < changedCount; c++) {
+            int i = changed[c];
+            long k = pairs.key(i);
+            visitor.accept(k >>> ACTION_BITS, (int) (k & ACTION_MASK), visits[i], q[i]);
+        }
+    }
+
+    /** Forgets which pairs changed; the data stay. */
+    public void clearChanged() {
+        for (int c = 0; c < changedCount; c++) {
+            isChanged[changed[c]] = false;
+        }
+        changedCount = 0;
+    }
+
+    private void markChanged(int i) {
+        if (isChanged[i]) {
+            return;
+        }
+        isChanged[i] = true;
+        if (changedCount == changed.length) {
+            changed = Arrays.copyOf(changed, Math.max(16, 2 * changedCount));
+        }
+        changed[changedCount++] = i;
     }
 
     /** Visits every datum in order (input text, then action); the visitor must not modify this table. */
@@ -193,6 +237,9 @@ public final class QTable {
         q = other.q.clone();
         states = other.states.copy();
         seen = other.seen.clone();
+        changed = other.changed.clone();
+        changedCount = other.changedCount;
+        isChanged = other.isChanged.clone();
     }
 
     /** Forgets everything. */
@@ -202,6 +249,9 @@ public final class QTable {
         q = new double[pairs.capacity()];
         states = new LongIndex();
         seen = new int[states.capacity()];
+        changed = new int[16];
+        changedCount = 0;
+        isChanged = new boolean[pairs.capacity()];
     }
 
     /**
@@ -245,6 +295,7 @@ public final class QTable {
             if (visits.length < pairs.capacity()) {
                 visits = Arrays.copyOf(visits, pairs.capacity());
                 q = Arrays.copyOf(q, pairs.capacity());
+                isChanged = Arrays.copyOf(isChanged, pairs.capacity());
             }
             int sBefore = states.size();
             int s = states.insert(inputs);

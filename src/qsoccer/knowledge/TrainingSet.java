@@ -19,12 +19,14 @@ public final class TrainingSet {
     private final int[] actions;
     private final double[] rewards;
     private final int[] frequencies;
+    private final int[] stateVisits;
 
-    private TrainingSet(long[] inputs, int[] actions, double[] rewards, int[] frequencies) {
+    private TrainingSet(long[] inputs, int[] actions, double[] rewards, int[] frequencies, int[] stateVisits) {
         this.inputs = inputs;
         this.actions = actions;
         this.rewards = rewards;
         this.frequencies = frequencies;
+        this.stateVisits = stateVisits;
     }
 
     /** Filters a (merged) table into a training set. */
@@ -32,7 +34,7 @@ public final class TrainingSet {
         Filter f = new Filter(merged.states());
         merged.forEach(f);
         f.flush();
-        return new TrainingSet(f.inputs, f.actions, f.rewards, f.frequencies);
+        return new TrainingSet(f.inputs, f.actions, f.rewards, f.frequencies, f.stateVisits);
     }
 
     /** The number of examples. */
@@ -60,6 +62,11 @@ public final class TrainingSet {
         return frequencies[i];
     }
 
+    /** How often example i's input vector was met: the frequencies of all its actions summed. */
+    public int stateVisits(int i) {
+        return stateVisits[i];
+    }
+
     /** Example i as a datum. */
     public Datum datum(int i) {
         return new Datum(inputs[i], actions[i], frequencies[i], rewards[i]);
@@ -85,13 +92,20 @@ public final class TrainingSet {
         return frequencies.clone();
     }
 
+    /** A copy of every example's state visits (see {@link #stateVisits(int)}). */
+    public int[] stateVisits() {
+        return stateVisits.clone();
+    }
+
     /** Scans data sorted by inputs then action and keeps the preferred datum of each run of equal inputs. */
     private static final class Filter implements QTable.Visitor {
         final long[] inputs;
         final int[] actions;
         final double[] rewards;
         final int[] frequencies;
+        final int[] stateVisits;
         private int n;
+        private int curVisits;
         private boolean open;
         private long curInputs;
         private int curAction;
@@ -103,11 +117,13 @@ public final class TrainingSet {
             actions = new int[states];
             rewards = new double[states];
             frequencies = new int[states];
+            stateVisits = new int[states];
         }
 
         @Override
         public void accept(long in, int action, int frequency, double reward) {
             if (open && in == curInputs) {
+                curVisits = (int) Math.min(Integer.MAX_VALUE, (long) curVisits + frequency);
                 // Actions ascend within a run, so only a strict preference replaces: ties keep the lowest id.
                 if (QTable.prefer(reward, frequency, curReward, curFrequency)) {
                     curAction = action;
@@ -122,6 +138,7 @@ public final class TrainingSet {
             curAction = action;
             curFrequency = frequency;
             curReward = reward;
+            curVisits = frequency;
         }
 
         void flush() {
@@ -130,6 +147,7 @@ public final class TrainingSet {
                 actions[n] = curAction;
                 rewards[n] = curReward;
                 frequencies[n] = curFrequency;
+                stateVisits[n] = curVisits;
                 n++;
                 open = false;
             }

@@ -4,7 +4,6 @@ import qsoccer.knowledge.ExperienceLog;
 import qsoccer.knowledge.QTable;
 import qsoccer.match.Role;
 import qsoccer.nn.Network;
-import qsoccer.nn.TrainingReport;
 
 /** One learning outfield player: his experience (the averaged Q table), his decision chain and his network. */
 public final class Learner {
@@ -16,7 +15,6 @@ public final class Learner {
     final ExperienceLog log = new ExperienceLog();
     QTable table = new QTable();
     Network network;
-    TrainingReport lastReport;
 
     Learner(int slot, int number, Role role) {
         this.slot = slot;
@@ -32,10 +30,5 @@ public final class Learner {
     /** His network, or null when the variant has none or it is not trained yet. */
     public Network network() {
         return network;
-    }
-
-    /** The report of his network's last training, or null. */
-    public TrainingReport lastReport() {
-        return lastReport;
     }
 }

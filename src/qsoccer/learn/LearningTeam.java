@@ -1,7 +1,9 @@
 package qsoccer.learn;
 
 import java.util.ArrayList;
+import java.util.HashMap;
 import java.util.List;
+import java.util.Map;
 import java.util.SplittableRandom;
 
 import qsoccer.action.Action;
@@ -13,7 +15,7 @@ import qsoccer.match.Role;
 import qsoccer.match.TeamSheet;
 import qsoccer.nn.Network;
 import qsoccer.nn.Trainer;
-import qsoccer.nn.TrainingReport;
+import qsoccer.nn.Evaluation;
 import qsoccer.perception.Inputs;
 import qsoccer.policy.ExplorePolicy;
 import qsoccer.policy.NetworkPolicy;
@@ -34,16 +36,11 @@ public final class LearningTeam {
     /** Network size (thesis 5.3). */
     public static final int HIDDEN = 35;
     /**
-     * Epoch cap of each retraining after a match. Training continues from the previous weights,
-     * so a few dozen epochs suffice; the plateau rule usually stops it earlier.
+     * Back-propagation steps of each network's retraining after a match, each on an example drawn
+     * in proportion to its state's visits, continuing from the previous weights. A fixed number,
+     * so that the cost per match stays the same as knowledge grows.
      */
-    public static final int RETRAIN_EPOCHS = 60;
-    /**
-     * Back-propagation steps (examples times epochs) one network may take per retraining: the
-     * epoch cap shrinks as the training set grows (at least one epoch), so that retraining after
-     * every match stays affordable as knowledge accumulates. The stop rule still applies first.
-     */
-    public static final long RETRAIN_BUDGET = 40_000;
+    public static final long RETRAIN_STEPS = 20_000;
 
     private final Variant variant;
     private final TeamSheet sheet;
@@ -55,6 +52,11 @@ public final class LearningTeam {
     private int matchesTrained;
     private double lastMae = Double.NaN;
     private double lastAgreement = Double.NaN;
+    // The networks trained by the last retraining (one per role with transfer) and their sets,
+    // kept to measure MAE and agreement when asked.
+    private final List<Learner> trainedNets = new ArrayList<>();
+    private final Map<Learner, Examples> trainedSets = new HashMap<>();
+    private boolean metricsStale;
     // The team's union of data is costly to count over 100,000+ entries and changes only
     // between matches: counted once, then kept until the next match's learning.
     private int countedKnowledge = -1;
@@ -164,42 +166,61 @@ public final class LearningTeam {
 
     /**
      * Knowledge transfer within a role. Every learner of the role started the match from the
-     * same merged data (the role's base); what each added is his own experience of this match.
-     * The experiences are merged as the thesis says (frequencies add, average rewards combine
-     * weighted by frequency) onto the base, and each learner continues from the result. Merging
-     * the whole tables instead would count the shared base once per learner, every match.
+     * same merged data (the role's base); what each added is his own experience of this match,
+     * the pairs his table changed. The experiences are merged as the thesis says (frequencies
+     * add, average rewards combine weighted by frequency) onto the base, and each learner
+     * continues from the result. Merging the whole tables instead would count the shared base
+     * once per learner, every match; and only the changed pairs are touched, so the cost follows
+     * the match's experience, not the role's whole knowledge.
      */
     private void shareRole(Role r) {
         QTable base = roleBase[r.ordinal()];
-        QTable merged = base.copy();
+        // The merged value of every pair some learner changed, computed against the base as it
+        // was at kick-off (the base changes only once all are merged).
+        QTable merged = new QTable();
         for (Learner l : learners) {
             if (l.role != r) {
                 continue;
             }
-            l.table.forEach((in, a, f, q) -> {
+            l.table.forEachChanged((in, a, f, q) -> {
                 int vb = base.visits(in, a);
                 int dv = f - vb;
                 if (dv <= 0) {
                     return;
                 }
-                double sumNew = f * q - vb * (vb == 0 ? 0 : base.q(in, a));
+                double qb = vb == 0 ? 0 : base.q(in, a);
+                double sumNew = f * q - vb * qb;
                 int vm = merged.visits(in, a);
-                double qm = vm == 0 ? 0 : merged.q(in, a);
+                double qm;
+                if (vm == 0) {
+                    vm = vb;
+                    qm = qb;
+                } else {
+                    qm = merged.q(in, a);
+                }
                 merged.put(in, a, vm + dv, (vm * qm + sumNew) / (vm + dv));
             });
         }
-        roleBase[r.ordinal()] = merged;
+        merged.forEachChanged((in, a, f, q) -> {
+            base.put(in, a, f, q);
+            for (Learner l : learners) {
+                if (l.role == r) {
+                    l.table.put(in, a, f, q);
+                }
+            }
+        });
+        base.clearChanged();
         for (Learner l : learners) {
             if (l.role == r) {
-                l.table.assign(merged);
+                l.table.clearChanged();
             }
         }
     }
 
     private void retrainNetworks() {
-        double maeSum = 0;
-        double agreeSum = 0;
-        int examples = 0;
+        trainedNets.clear();
+        trainedSets.clear();
+        metricsStale = true;
         List<Learner> done = new ArrayList<>();
         for (Learner l : learners) {
             Learner twin = null;
@@ -213,39 +234,70 @@ public final class LearningTeam {
             }
             if (twin != null) {
                 l.network = twin.network == null ? null : twin.network.copy();
-                l.lastReport = twin.lastReport;
                 done.add(l);
                 continue;
             }
             TrainingSet set = TrainingSet.build(l.table);
+            done.add(l);
             if (set.size() == 0) {
-                done.add(l);
                 continue;
             }
             if (l.network == null) {
                 l.network = new Network(Inputs.COUNT, HIDDEN, Action.COUNT,
                         new SplittableRandom(Seeds.derive(seed, Seeds.of("network-init"), l.slot)));
             }
-            long[] in = set.inputs();
-            int[] actions = set.actions();
-            int[] targets = new int[in.length];
-            int[] masks = new int[in.length];
-            for (int e = 0; e < in.length; e++) {
-                targets[e] = actions[e] - 1;
-                masks[e] = Action.legalMask(Inputs.get(in[e], Inputs.I_HAVE_BALL));
-            }
+            Examples ex = new Examples(set);
             SplittableRandom rng = new SplittableRandom(Seeds.derive(seed, Seeds.of("network-train"),
                     matchesTrained, l.slot));
-            int epochs = (int) Math.max(1, Math.min(RETRAIN_EPOCHS, RETRAIN_BUDGET / in.length));
-            TrainingReport r = Trainer.defaults().withMaxEpochs(epochs).train(l.network, in, targets, masks, rng);
-            l.lastReport = r;
-            maeSum += r.mae() * in.length;
-            agreeSum += r.agreement() * in.length;
-            examples += in.length;
-            done.add(l);
+            Trainer.defaults().trainSampled(l.network, ex.inputs, ex.targets, ex.masks, set.stateVisits(),
+                    RETRAIN_STEPS, rng);
+            trainedNets.add(l);
+            trainedSets.put(l, ex);
         }
-        lastMae = examples == 0 ? Double.NaN : maeSum / examples;
-        lastAgreement = examples == 0 ? Double.NaN : agreeSum / examples;
+    }
+
+    /** A training set as the network sees it: inputs, 0-based target outputs, legal-output masks. */
+    private static final class Examples {
+        final long[] inputs;
+        final int[] targets;
+        final int[] masks;
+
+        Examples(TrainingSet set) {
+            inputs = set.inputs();
+            int[] actions = set.actions();
+            targets = new int[inputs.length];
+            masks = new int[inputs.length];
+            for (int e = 0; e < inputs.length; e++) {
+                targets[e] = actions[e] - 1;
+                masks[e] = Action.legalMask(Inputs.get(inputs[e], Inputs.I_HAVE_BALL));
+            }
+        }
+    }
+
+    /**
+     * Measures the networks of the last retraining on their training sets, weighted by examples:
+     * only when asked (a manifest, an experiment block), since a pass over every set after every
+     * match would cost as much as the training.
+     */
+    private void measure() {
+        if (!metricsStale) {
+            return;
+        }
+        double maeSum = 0;
+        double agreeSum = 0;
+        long examples = 0;
+        for (Learner l : trainedNets) {
+            Examples ex = trainedSets.get(l);
+            Evaluation e = Trainer.evaluate(l.network, ex.inputs, ex.targets, ex.masks);
+            maeSum += e.mae() * ex.inputs.length;
+            agreeSum += e.agreement() * ex.inputs.length;
+            examples += ex.inputs.length;
+        }
+        if (examples > 0) {
+            lastMae = maeSum / examples;
+            lastAgreement = agreeSum / examples;
+        }
+        metricsStale = false;
     }
 
     /** Knowledge: distinct (inputs, action) data the team holds, over all its learners. */
@@ -277,13 +329,18 @@ public final class LearningTeam {
         countedStates = u.states();
     }
 
-    /** Mean absolute error of the last retraining, weighted by examples (NaN without a network). */
+    /**
+     * Mean absolute error over the legal outputs of the networks after the last retraining, on
+     * their training sets, weighted by examples (NaN without a network).
+     */
     public double mae() {
+        measure();
         return lastMae;
     }
 
-    /** Training-set agreement of the last retraining, weighted by examples (NaN without a network). */
+    /** Training-set agreement of the networks after the last retraining, weighted by examples (NaN without a network). */
     public double agreement() {
+        measure();
         return lastAgreement;
     }
 
@@ -300,5 +357,6 @@ public final class LearningTeam {
     void restoreMetrics(double mae, double agreement) {
         lastMae = mae;
         lastAgreement = agreement;
+        metricsStale = false;
     }
 }

@@ -469,13 +469,30 @@ public final class Network {
      * on the 0/1 vector and the one-hot target vector.
      */
     public void trainExample(long bits, int target, double rate) {
+        trainExample(bits, target, outputBits, rate);
+    }
+
+    /**
+     * The same step with the error taken only on the outputs set in {@code errorMask} (which must
+     * contain {@code target}): the others get delta 0, so their weights stay and they add nothing to
+     * the hidden deltas. The training loop passes the actions legal in the example's state: the
+     * player can never choose the others there, so the example says nothing about them. With every
+     * bit set this is {@link #trainExample(long, int, double)}; it is bit-identical to
+     * {@link #trainExample(double[], double[], int, double)} on the 0/1 and one-hot vectors.
+     */
+    public void trainExample(long bits, int target, int errorMask, double rate) {
         checkRate(rate);
         if (target < 0 || target >= outputs) {
             throw new IllegalArgumentException("target must be 0.." + (outputs - 1) + ": " + target);
         }
+        checkErrorMask(errorMask, target);
         hiddenFromBits(bits);
         outputPreActivations();
         for (int k = 0; k < outputs; k++) {
+            if ((errorMask & (1 << k)) == 0) {
+                dOut[k] = 0.0;
+                continue;
+            }
             double yk = sigmoid(zo[k]);
             dOut[k] = outputDelta(k == target ? 1.0 : 0.0, yk);
         }
@@ -513,13 +530,25 @@ public final class Network {
      * {@code dW = rate * delta * x} and {@code dBias = rate * delta} for every unit.
      */
     public void trainExample(double[] x, double[] t, double rate) {
+        trainExample(x, t, outputBits, rate);
+    }
+
+    /**
+     * The reference step with the error taken only on the outputs set in {@code errorMask}: the
+     * others get delta 0 (see {@link #trainExample(long, int, int, double)}).
+     */
+    public void trainExample(double[] x, double[] t, int errorMask, double rate) {
         checkRate(rate);
         if (t.length != outputs) {
             throw new IllegalArgumentException("expected " + outputs + " targets, got " + t.length);
         }
+        if (errorMask == 0 || (errorMask & ~outputBits) != 0) {
+            throw new IllegalArgumentException("error mask must name some of outputs 0.." + (outputs - 1)
+                    + ": " + Integer.toHexString(errorMask));
+        }
         forward(x, y);
         for (int k = 0; k < outputs; k++) {
-            dOut[k] = outputDelta(t[k], y[k]);
+            dOut[k] = (errorMask & (1 << k)) == 0 ? 0.0 : outputDelta(t[k], y[k]);
         }
         backward(rate);
         for (int j = 0; j < hidden; j++) {
@@ -531,6 +560,13 @@ public final class Network {
             for (int j = 0; j < hidden; j++) {
                 c[j] += rdHid[j] * xi;
             }
+        }
+    }
+
+    private void checkErrorMask(int errorMask, int target) {
+        if ((errorMask & ~outputBits) != 0 || (errorMask & (1 << target)) == 0) {
+            throw new IllegalArgumentException("error mask " + Integer.toHexString(errorMask)
+                    + " must contain target " + target + " and only outputs 0.." + (outputs - 1));
         }
     }
 

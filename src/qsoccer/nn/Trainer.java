@@ -131,8 +131,9 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
 
     /**
      * Trains {@code net} in place on examples {@code (inputs[e], targets[e])}, targets 0-based
-     * output indices; agreement counts among the outputs legal in {@code legalMasks[e]} if masks
-     * are given (each must contain its target), else among all outputs. The order of every epoch
+     * output indices, taking the error on every output; MAE and agreement count among the outputs
+     * legal in {@code legalMasks[e]} if masks are given (each must contain its target), else among
+     * all outputs. The order of every epoch
      * is a Fisher-Yates shuffle of the previous one drawn from {@code rng}, so the same seed and
      * data give the same weights. With no examples the network is left alone and the report has
      * zero epochs and NaN error and agreement.
@@ -165,7 +166,7 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
             epoch++;
             tally.run(net, inputs, targets, legalMasks);
             int correct = tally.correct;
-            double mae = tally.mae(n);
+            double mae = tally.mae();
             if (listener != null) {
                 listener.epochDone(epoch, mae, (double) correct / n);
             }
@@ -187,9 +188,72 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
     }
 
     /**
-     * The mean absolute error over all examples and outputs ({@code |t - y|} with one-hot
-     * {@code t}) and the agreement of {@code net} on these examples, masks as in {@link #train}.
-     * With no examples both are NaN.
+     * Trains {@code net} in place by {@code steps} back-propagation steps, each on an example drawn
+     * at random (with replacement) in proportion to its {@code weights[e]}. With masks, each step
+     * takes the error only on the outputs legal in its example's mask
+     * ({@link Network#trainExample(long, int, int, double)}); without, on all outputs. No
+     * evaluation and no stop rule but the step cap: measure the result with {@link #evaluate}.
+     * The training loop uses this after every match with a state's visits as its weight, because
+     * what a player's brain must get right are the situations he meets, while most vectors of the
+     * set were met once. The same seed and data give the same weights.
+     *
+     * @param weights non-negative, not all 0
+     */
+    public void trainSampled(Network net, long[] inputs, int[] targets, int[] legalMasks, int[] weights,
+            long steps, SplittableRandom rng) {
+        int n = checkExamples(net, inputs, targets, legalMasks);
+        if (weights.length != n) {
+            throw new IllegalArgumentException(n + " examples but " + weights.length + " weights");
+        }
+        if (steps < 0) {
+            throw new IllegalArgumentException("steps " + steps + " is negative");
+        }
+        if (n == 0 || steps == 0) {
+            return;
+        }
+        long[] cumulative = new long[n];
+        long total = 0;
+        for (int e = 0; e < n; e++) {
+            if (weights[e] < 0) {
+                throw new IllegalArgumentException("example " + e + " has weight " + weights[e]);
+            }
+            total += weights[e];
+            cumulative[e] = total;
+        }
+        if (total == 0) {
+            throw new IllegalArgumentException("every weight is 0");
+        }
+        for (long s = 0; s < steps; s++) {
+            int e = drawn(cumulative, rng.nextLong(total));
+            if (legalMasks == null) {
+                net.trainExample(inputs[e], targets[e], rate);
+            } else {
+                net.trainExample(inputs[e], targets[e], legalMasks[e], rate);
+            }
+        }
+    }
+
+    /** The example whose cumulative weight range holds {@code x}: the first e with x < cumulative[e]. */
+    public static final long[] TT = new long[1];
+    static int drawn(long[] cumulative, long x) {
+        int lo = 0;
+        int hi = cumulative.length - 1;
+        while (lo < hi) {
+            int mid = (lo + hi) >>> 1;
+            if (cumulative[mid] > x) {
+                hi = mid;
+            } else {
+                lo = mid + 1;
+            }
+        }
+        return lo;
+    }
+
+    /**
+     * The mean absolute error ({@code |t - y|} with one-hot {@code t}) and the agreement of
+     * {@code net} on these examples. With masks, both count only each example's legal outputs
+     * (those a player could choose there, and the only ones {@link #trainSampled} trains);
+     * without, every output. With no examples both are NaN.
      */
     public static Evaluation evaluate(Network net, long[] inputs, int[] targets, int[] legalMasks) {
         int n = checkExamples(net, inputs, targets, legalMasks);
@@ -198,7 +262,7 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
         }
         Tally tally = new Tally(net.outputs());
         tally.run(net, inputs, targets, legalMasks);
-        return new Evaluation(tally.mae(n), (double) tally.correct / n);
+        return new Evaluation(tally.mae(), (double) tally.correct / n);
     }
 
     /** The summed absolute error and the number of agreeing examples of one pass over a data set. */
@@ -211,14 +275,18 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
             out = new double[outputs];
         }
 
-        double mae(int n) {
-            return errorSum / ((double) n * out.length);
+        /** Outputs the error was summed over: all of every example's, or only the legal ones. */
+        long counted;
+
+        double mae() {
+            return errorSum / counted;
         }
 
         // Best means the highest sigmoid output, ties to the lowest index, as Network.bestAction.
         void run(Network net, long[] inputs, int[] targets, int[] legalMasks) {
             errorSum = 0.0;
             correct = 0;
+            counted = 0;
             for (int e = 0; e < inputs.length; e++) {
                 int target = targets[e];
                 int mask = legalMasks == null ? -1 : legalMasks[e];
@@ -226,9 +294,13 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
                 int best = -1;
                 double yBest = Double.NEGATIVE_INFINITY;
                 for (int k = 0; k < out.length; k++) {
+                    if ((mask & (1 << k)) == 0) {
+                        continue;
+                    }
                     double yk = out[k];
                     errorSum += k == target ? 1.0 - yk : yk;
-                    if ((mask & (1 << k)) != 0 && yk > yBest) {
+                    counted++;
+                    if (yk > yBest) {
                         yBest = yk;
                         best = k;
                     }

@@ -136,4 +136,36 @@ class QTableTest {
         assertThrows(IllegalArgumentException.class, () -> t.put(S, 1, 1, Double.POSITIVE_INFINITY));
         assertEquals(0, t.size(), "a refused call leaves no entry");
     }
+
+    @Test
+    void changedPairsAreListedOnceInOrderOfFirstChangeUntilCleared() {
+        QTable t = new QTable();
+        t.update(5L, 3, 10.0);
+        t.update(7L, 1, 20.0);
+        t.update(5L, 3, 30.0);
+        t.absorb(9L, 2, 4, 1.5);
+        List<String> seen = new ArrayList<>();
+        t.forEachChanged((in, a, f, q) -> seen.add(in + "/" + a + ":" + f + "@" + q));
+        assertEquals(List.of("5/3:2@20.0", "7/1:1@20.0", "9/2:4@1.5"), seen);
+        assertEquals(3, t.changedCount());
+        t.clearChanged();
+        assertEquals(0, t.changedCount());
+        t.put(7L, 1, 3, 6.0);
+        seen.clear();
+        t.forEachChanged((in, a, f, q) -> seen.add(in + "/" + a + ":" + f + "@" + q));
+        assertEquals(List.of("7/1:3@6.0"), seen);
+        assertEquals(3, t.size(), "the data stay");
+    }
+
+    @Test
+    void changeMarksSurviveTheTableGrowing() {
+        QTable t = new QTable();
+        for (int i = 0; i < 5_000; i++) {
+            t.update(i, 1 + i % 28, i);
+        }
+        assertEquals(5_000, t.changedCount());
+        t.clearChanged();
+        t.update(4_999L, 1 + 4_999 % 28, 1.0);
+        assertEquals(1, t.changedCount());
+    }
 }

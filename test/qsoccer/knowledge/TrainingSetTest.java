@@ -38,6 +38,8 @@ class TrainingSetTest {
         assertArrayEquals(new int[] {8, 6, 9, 4}, ts.actions());
         assertArrayEquals(new double[] {70, 90, 80, 0}, ts.rewards());
         assertArrayEquals(new int[] {3, 4, 1, 2}, ts.frequencies());
+        // How often each state was met: the frequencies of all its actions.
+        assertArrayEquals(new int[] {6, 106, 60, 3}, ts.stateVisits());
         assertEquals(new Datum(B, 6, 4, 90), ts.datum(1));
     }
 

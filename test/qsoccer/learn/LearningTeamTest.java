@@ -52,6 +52,41 @@ class LearningTeamTest {
     }
 
     @Test
+    void transferOfTheChangedPairsEqualsMergingTheWholeTables() {
+        LearningTeam t = new LearningTeam(Variant.TRANSFER, TeamSheet.defaultHome(), 1);
+        Learner[] defs = t.learners().stream().filter(l -> l.role == Role.DEF).toArray(Learner[]::new);
+        SplittableRandom rng = new SplittableRandom(7);
+        QTable base = new QTable();
+        for (int match = 0; match < 4; match++) {
+            for (Learner d : defs) {
+                for (int i = 0; i < 200; i++) {
+                    d.table.update(rng.nextLong(60), 1 + rng.nextInt(5), rng.nextInt(10) * 10.0);
+                }
+            }
+            // The reference: every learner's whole table against the base, as thesis 5.2 reads.
+            QTable merged = base.copy();
+            for (Learner d : defs) {
+                final QTable b = base;
+                d.table.forEach((in, a, f, q) -> {
+                    int vb = b.visits(in, a);
+                    int dv = f - vb;
+                    if (dv > 0) {
+                        double sumNew = f * q - vb * (vb == 0 ? 0 : b.q(in, a));
+                        int vm = merged.visits(in, a);
+                        double qm = vm == 0 ? 0 : merged.q(in, a);
+                        merged.put(in, a, vm + dv, (vm * qm + sumNew) / (vm + dv));
+                    }
+                });
+            }
+            base = merged;
+            t.afterMatch();
+            for (Learner d : defs) {
+                assertEquals(base.data(), d.table.data(), "match " + match);
+            }
+        }
+    }
+
+    @Test
     void withoutTransferEachKeepsHisOwn() {
         LearningTeam t = new LearningTeam(Variant.PLAIN, TeamSheet.defaultHome(), 1);
         Learner a = t.learners().get(0);

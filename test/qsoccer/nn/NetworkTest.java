@@ -248,6 +248,58 @@ class NetworkTest {
         }
     }
 
+    @Test
+    void maskedTrainingStepIsBitIdenticalToTheGeneralMaskedStepAndLeavesMaskedOutputsAlone() {
+        SplittableRandom rng = new SplittableRandom(16);
+        for (int n = 0; n < 10; n++) {
+            Network fast = randomNetwork(rng, IN, HID, OUT, 1.0);
+            Network general = fast.copy();
+            for (int step = 0; step < 300; step++) {
+                long bits = randomBits(rng, IN);
+                int target = rng.nextInt(OUT);
+                int mask = (rng.nextInt() & ((1 << OUT) - 1)) | 1 << target;
+                double[] t = new double[OUT];
+                t[target] = 1.0;
+                Network before = fast.copy();
+                fast.trainExample(bits, target, mask, 0.7);
+                general.trainExample(vector(bits, IN), t, mask, 0.7);
+                if (!fast.sameWeights(general)) {
+                    fail("weights differ after step " + step);
+                }
+                for (int k = 0; k < OUT; k++) {
+                    if ((mask & 1 << k) == 0) {
+                        assertEquals(before.outputBias(k), fast.outputBias(k));
+                        for (int j = 0; j < HID; j++) {
+                            assertEquals(before.outputWeight(k, j), fast.outputWeight(k, j));
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    @Test
+    void aFullMaskIsThePlainStep() {
+        SplittableRandom rng = new SplittableRandom(17);
+        Network a = randomNetwork(rng, IN, HID, OUT, 1.0);
+        Network b = a.copy();
+        for (int step = 0; step < 100; step++) {
+            long bits = randomBits(rng, IN);
+            int target = rng.nextInt(OUT);
+            a.trainExample(bits, target, 0.5);
+            b.trainExample(bits, target, (1 << OUT) - 1, 0.5);
+        }
+        assertTrue(a.sameWeights(b));
+    }
+
+    @Test
+    void aMaskWithoutItsTargetIsRefused() {
+        Network net = randomNetwork(new SplittableRandom(18), IN, HID, OUT, 1.0);
+        assertThrows(IllegalArgumentException.class, () -> net.trainExample(1L, 3, 0b0111, 0.5));
+        assertThrows(IllegalArgumentException.class, () -> net.trainExample(1L, 3, 1 << 3 | 1 << OUT, 0.5));
+        assertThrows(IllegalArgumentException.class, () -> net.trainExample(new double[IN], new double[OUT], 0, 0.5));
+    }
+
     /** E = 1/2 sum (t - y)^2 of the network given as rows, at input x. */
     private static double loss(double[][] hiddenRows, double[][] outputRows, double[] x, double[] t) {
         Network net = Network.fromRows(hiddenRows, outputRows);

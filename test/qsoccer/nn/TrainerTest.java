@@ -238,4 +238,90 @@ class TrainerTest {
         assertThrows(IllegalArgumentException.class, () -> new Trainer(1, 0.15, -1, 5, 10_000, 0.005, 200));
         assertEquals(new Trainer(1.0, 0.15, 20, 5, 10_000, 0.005, 200), Trainer.defaults());
     }
+
+    @Test
+    void drawnFindsTheExampleWhoseCumulativeRangeHoldsTheDraw() {
+        long[] cumulative = {2, 2, 5, 6};
+        int[] expected = {0, 0, 2, 2, 2, 3};
+        for (long x = 0; x < 6; x++) {
+            assertEquals(expected[(int) x], Trainer.drawn(cumulative, x), "x = " + x);
+        }
+    }
+
+    @Test
+    void sampledTrainingLearnsTheWeightedExamplesAndNeverTrainsOnWeightZero() {
+        SplittableRandom data = new SplittableRandom(61);
+        long[] inputs = distinctInputs(data, 30);
+        int[] targets = new int[30];
+        int[] weights = new int[30];
+        for (int e = 0; e < 30; e++) {
+            targets[e] = data.nextInt(OUT);
+            // The first ten are met often, the next ten once, the last ten never.
+            weights[e] = e < 10 ? 50 : e < 20 ? 1 : 0;
+        }
+        Network net = new Network(IN, HID, OUT, new SplittableRandom(62));
+        Network untouched = net.copy();
+        Trainer.defaults().trainSampled(net, inputs, targets, null, weights, 20_000, new SplittableRandom(63));
+        for (int e = 0; e < 10; e++) {
+            assertEquals(targets[e], net.bestAction(inputs[e], (1 << OUT) - 1), "frequent example " + e);
+        }
+        // Weight-0 examples are never drawn: training on the twenty others alone gives the same weights.
+        Network same = untouched.copy();
+        Trainer.defaults().trainSampled(same, Arrays.copyOf(inputs, 20), Arrays.copyOf(targets, 20), null,
+                Arrays.copyOf(weights, 20), 20_000, new SplittableRandom(63));
+        assertTrue(net.sameWeights(same));
+    }
+
+    @Test
+    void sampledTrainingRepeatsForTheSameSeedAndTakesTheErrorOnLegalOutputsOnly() {
+        SplittableRandom data = new SplittableRandom(64);
+        long[] inputs = distinctInputs(data, 50);
+        int[] targets = new int[50];
+        int[] masks = new int[50];
+        int[] weights = new int[50];
+        for (int e = 0; e < 50; e++) {
+            targets[e] = data.nextInt(14);
+            masks[e] = (1 << 14) - 1;
+            weights[e] = 1 + data.nextInt(5);
+        }
+        Network a = new Network(IN, HID, OUT, new SplittableRandom(65));
+        Network b = a.copy();
+        Network before = a.copy();
+        Trainer.defaults().trainSampled(a, inputs, targets, masks, weights, 3_000, new SplittableRandom(66));
+        Trainer.defaults().trainSampled(b, inputs, targets, masks, weights, 3_000, new SplittableRandom(66));
+        assertTrue(a.sameWeights(b));
+        for (int k = 14; k < OUT; k++) {
+            assertEquals(before.outputBias(k), a.outputBias(k), "output " + k + " is never legal");
+        }
+    }
+
+    @Test
+    void withMasksTheErrorCountsTheLegalOutputsOnly() {
+        Network net = new Network(IN, HID, OUT, new SplittableRandom(67));
+        long[] inputs = {5L, 9L};
+        int[] targets = {0, 1};
+        int[] masks = {0b11, 0b11};
+        double[] out = new double[OUT];
+        double sum = 0;
+        for (int e = 0; e < 2; e++) {
+            net.forwardBinary(inputs[e], out);
+            sum += e == 0 ? (1 - out[0]) + out[1] : out[0] + (1 - out[1]);
+        }
+        assertEquals(sum / 4, Trainer.evaluate(net, inputs, targets, masks).mae(), 1e-15);
+    }
+
+    @Test
+    void sampledTrainingRefusesBadWeights() {
+        Network net = new Network(IN, HID, OUT, new SplittableRandom(68));
+        Trainer t = Trainer.defaults();
+        SplittableRandom rng = new SplittableRandom(69);
+        assertThrows(IllegalArgumentException.class,
+                () -> t.trainSampled(net, new long[] {1, 2}, new int[] {1, 2}, null, new int[] {1}, 10, rng));
+        assertThrows(IllegalArgumentException.class,
+                () -> t.trainSampled(net, new long[] {1, 2}, new int[] {1, 2}, null, new int[] {0, 0}, 10, rng));
+        assertThrows(IllegalArgumentException.class,
+                () -> t.trainSampled(net, new long[] {1, 2}, new int[] {1, 2}, null, new int[] {1, -1}, 10, rng));
+        assertThrows(IllegalArgumentException.class,
+                () -> t.trainSampled(net, new long[] {1}, new int[] {1}, null, new int[] {1}, -1, rng));
+    }
 }
