@@ -488,13 +488,15 @@ public final class Network {
         checkErrorMask(errorMask, target);
         hiddenFromBits(bits);
         outputPreActivations();
-        for (int k = 0; k < outputs; k++) {
-            if ((errorMask & (1 << k)) == 0) {
-                dOut[k] = 0.0;
-                continue;
+        if (errorMask == outputBits) {
+            for (int k = 0; k < outputs; k++) {
+                dOut[k] = outputDelta(k == target ? 1.0 : 0.0, sigmoid(zo[k]));
             }
-            double yk = sigmoid(zo[k]);
-            dOut[k] = outputDelta(k == target ? 1.0 : 0.0, yk);
+        } else {
+            // A masked output needs no sigmoid: its delta is 0 whatever it is.
+            for (int k = 0; k < outputs; k++) {
+                dOut[k] = (errorMask & (1 << k)) == 0 ? 0.0 : outputDelta(k == target ? 1.0 : 0.0, sigmoid(zo[k]));
+            }
         }
         backward(rate);
         final int n = hidden;
