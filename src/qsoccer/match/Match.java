@@ -47,6 +47,10 @@ public final class Match {
     static final double PASS_DEAD_SPEED = 1.0;
     /** How fast a keeper can shift across his goal while a shot is in flight, in m/s. */
     static final double KEEPER_STEP_SPEED = 1.5;
+    /** A loose ball (no shot) within this distance of a goal line and heading into the goal brings the keeper to it. */
+    static final double KEEPER_COVER_RANGE = 30.0;
+    /** ... if it moves faster than this (m/s); a slower ball is anyone's to fetch. */
+    static final double KEEPER_COVER_MIN_SPEED = 0.5;
 
     private final Player[] players = new Player[PLAYERS];
     private final TeamSheet[] sheets = new TeamSheet[2];
@@ -219,6 +223,8 @@ public final class Match {
         double now = time();
         if (shooter >= 0) {
             keeperReflex(now);
+        } else if (controller < 0) {
+            keeperCoversLooseBall(now);
         }
         if (passReceiver >= 0) {
             receiverReflex();
@@ -593,6 +599,40 @@ public final class Match {
         // With the ball in flight there is time for a step or two, not a run: the dive
         // (his reach) covers the rest.
         k.runTo(k.x, y, KEEPER_STEP_SPEED);
+    }
+
+    /**
+     * A keeper's reflex for a loose ball that is no shot (a cross or a pass gone astray, a
+     * deflection, a rebound) but will cross his goal line between the posts: he runs to meet its
+     * path, staying in his area where he may use his hands, as any keeper comes for a ball rolling
+     * into his goal. Without it a keeper who had placed himself on the line from the ball to the
+     * goal centre watched such a ball roll past him, out of reach, into the net: random teams
+     * scored most of their goals against the rule team with crosses from midfield.
+     */
+    private void keeperCoversLooseBall(double now) {
+        double vx = ball.vx;
+        if (Math.abs(vx) < 1e-6 || vx * vx + ball.vy * ball.vy < KEEPER_COVER_MIN_SPEED * KEEPER_COVER_MIN_SPEED) {
+            return;
+        }
+        // The goal the ball moves toward, and its keeper: a side's goal lies at -attackSign * HALF_LENGTH.
+        double goalX = Math.signum(vx) * Pitch.HALF_LENGTH;
+        Side defending = Side.HOME.attackSign() == -Math.signum(vx) ? Side.HOME : Side.AWAY;
+        Player k = players[keepers[defending.ordinal()]];
+        if (now < k.downUntil || !isKeeperInOwnArea(k) || Math.abs(goalX - ball.x) > KEEPER_COVER_RANGE) {
+            return;
+        }
+        double y = ball.y + ball.vy * (goalX - ball.x) / vx;
+        if (Math.abs(y) > Pitch.GOAL_HALF_WIDTH + 0.5) {
+            return;
+        }
+        double t = Planar.closestT(k.x, k.y, ball.x, ball.y, goalX, y);
+        double tx = ball.x + t * (goalX - ball.x);
+        double ty = ball.y + t * (y - ball.y);
+        // Within his area (a little inside its edges), where his hands are allowed.
+        double inner = Pitch.HALF_LENGTH - Pitch.PENALTY_DEPTH + 0.5;
+        tx = goalX > 0 ? Math.max(inner, tx) : Math.min(-inner, tx);
+        ty = Math.max(-Pitch.PENALTY_HALF_WIDTH + 0.5, Math.min(Pitch.PENALTY_HALF_WIDTH - 0.5, ty));
+        k.runTo(tx, ty, k.topSpeed);
     }
 
     /**
