@@ -104,8 +104,9 @@ final class TrainCommand implements Command {
         if (variant.network()) {
             out.printf(Locale.ROOT, "network: mae %.4f, agreement %.4f%n", team.mae(), team.agreement());
         }
-        out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s%n", simNanos / 1e9,
-                learnNanos / 1e9);
+        out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s,"
+                + " filter %.1f s, network %.1f s)%n", simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9,
+                team.filterNanos() / 1e9, team.networkNanos() / 1e9);
         out.println("model written to " + dir);
         return 0;
     }

@@ -57,6 +57,10 @@ public final class LearningTeam {
     private final List<Learner> trainedNets = new ArrayList<>();
     private final Map<Learner, Examples> trainedSets = new HashMap<>();
     private boolean metricsStale;
+    // Where the between-match time went, for the user (not part of the model).
+    private long transferNanos;
+    private long filterNanos;
+    private long networkNanos;
     // The team's union of data is costly to count over 100,000+ entries and changes only
     // between matches: counted once, then kept until the next match's learning.
     private int countedKnowledge = -1;
@@ -153,11 +157,13 @@ public final class LearningTeam {
         for (Learner l : learners) {
             l.log.clear();
         }
+        long t0 = System.nanoTime();
         if (variant.transfer()) {
             for (Role r : new Role[] {Role.DEF, Role.MID, Role.ATT}) {
                 shareRole(r);
             }
         }
+        transferNanos += System.nanoTime() - t0;
         matchesTrained++;
         if (variant.network()) {
             retrainNetworks();
@@ -237,7 +243,10 @@ public final class LearningTeam {
                 done.add(l);
                 continue;
             }
+            long t0 = System.nanoTime();
             TrainingSet set = TrainingSet.build(l.table);
+            long t1 = System.nanoTime();
+            filterNanos += t1 - t0;
             done.add(l);
             if (set.size() == 0) {
                 continue;
@@ -251,6 +260,7 @@ public final class LearningTeam {
                     matchesTrained, l.slot));
             Trainer.defaults().trainSampled(l.network, ex.inputs, ex.targets, ex.masks, set.stateVisits(),
                     RETRAIN_STEPS, rng);
+            networkNanos += System.nanoTime() - t1;
             trainedNets.add(l);
             trainedSets.put(l, ex);
         }
@@ -298,6 +308,21 @@ public final class LearningTeam {
             lastAgreement = agreeSum / examples;
         }
         metricsStale = false;
+    }
+
+    /** Wall time spent on knowledge transfer between matches, in this process. */
+    public long transferNanos() {
+        return transferNanos;
+    }
+
+    /** Wall time spent filtering training sets, in this process. */
+    public long filterNanos() {
+        return filterNanos;
+    }
+
+    /** Wall time spent on the networks' back-propagation, in this process. */
+    public long networkNanos() {
+        return networkNanos;
     }
 
     /** Knowledge: distinct (inputs, action) data the team holds, over all its learners. */
