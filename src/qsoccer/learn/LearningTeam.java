@@ -163,6 +163,10 @@ public final class LearningTeam {
                 shareRole(r);
             }
         }
+        // The next match's changes are counted from here (and without transfer nobody reads them).
+        for (Learner l : learners) {
+            l.table.clearChanged();
+        }
         transferNanos += System.nanoTime() - t0;
         matchesTrained++;
         if (variant.network()) {
@@ -216,11 +220,6 @@ public final class LearningTeam {
             }
         });
         base.clearChanged();
-        for (Learner l : learners) {
-            if (l.role == r) {
-                l.table.clearChanged();
-            }
-        }
     }
 
     private void retrainNetworks() {
@@ -375,6 +374,8 @@ public final class LearningTeam {
             return;
         }
         for (Learner l : learners) {
+            // What was read from the files is the common start, not this match's experience.
+            l.table.clearChanged();
             roleBase[l.role.ordinal()] = l.table.copy();
         }
     }
