@@ -14,7 +14,10 @@ import qsoccer.sim.Seeds;
  * the rule team clearly better than the untrained (random) team does. Three training seeds, each
  * evaluated over the same 40 matches as the random team, so that one unlucky seed does not decide.
  * Measured when written: goal difference -0.41 per match for the trained teams, -0.93 for the
- * random team (-37 over the 40 matches); the check asks for half that margin.
+ * random team (-37 over the 40 matches); the check asks for half that margin. Seeds 1-3 are
+ * kind: over seeds 1-6 the trained teams gave -0.68 against -0.90 (seeds 4-6 no better than
+ * random), so this guards the outcome of these three seeds against a change that breaks
+ * learning, rather than proving that learning wins in general (see the README's thesis section).
  */
 class LearningWorksTest {
     private static final int TRAINING_MATCHES = 20;
