@@ -234,7 +234,6 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
     }
 
     /** The example whose cumulative weight range holds {@code x}: the first e with x < cumulative[e]. */
-    public static final long[] TT = new long[1];
     static int drawn(long[] cumulative, long x) {
         int lo = 0;
         int hi = cumulative.length - 1;
@@ -270,13 +269,12 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
         private final double[] out;
         double errorSum;
         int correct;
+        /** Outputs the error was summed over: all of every example's, or only the legal ones. */
+        long counted;
 
         Tally(int outputs) {
             out = new double[outputs];
         }
-
-        /** Outputs the error was summed over: all of every example's, or only the legal ones. */
-        long counted;
 
         double mae() {
             return errorSum / counted;
