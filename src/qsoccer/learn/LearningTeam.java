@@ -1,9 +1,7 @@
 package qsoccer.learn;
 
 import java.util.ArrayList;
-import java.util.HashMap;
 import java.util.List;
-import java.util.Map;
 import java.util.SplittableRandom;
 
 import qsoccer.action.Action;
@@ -52,10 +50,9 @@ public final class LearningTeam {
     private int matchesTrained;
     private double lastMae = Double.NaN;
     private double lastAgreement = Double.NaN;
-    // The networks trained by the last retraining (one per role with transfer) and their sets,
+    // The networks trained by the last retraining (one per role with transfer) with their sets,
     // kept to measure MAE and agreement when asked.
-    private final List<Learner> trainedNets = new ArrayList<>();
-    private final Map<Learner, Examples> trainedSets = new HashMap<>();
+    private final List<Trained> trained = new ArrayList<>();
     private boolean metricsStale;
     // Where the between-match time went, for the user (not part of the model).
     private long transferNanos;
@@ -223,8 +220,7 @@ public final class LearningTeam {
     }
 
     private void retrainNetworks() {
-        trainedNets.clear();
-        trainedSets.clear();
+        trained.clear();
         metricsStale = true;
         List<Learner> done = new ArrayList<>();
         for (Learner l : learners) {
@@ -260,10 +256,12 @@ public final class LearningTeam {
             Trainer.defaults().trainSampled(l.network, ex.inputs, ex.targets, ex.masks, set.stateVisits(),
                     RETRAIN_STEPS, rng);
             networkNanos += System.nanoTime() - t1;
-            trainedNets.add(l);
-            trainedSets.put(l, ex);
+            trained.add(new Trained(l.network, ex));
         }
     }
+
+    /** A network of the last retraining and the set it was trained on. */
+    private record Trained(Network network, Examples examples) {}
 
     /** A training set as the network sees it: inputs, 0-based target outputs, legal-output masks. */
     private static final class Examples {
@@ -295,9 +293,9 @@ public final class LearningTeam {
         double maeSum = 0;
         double agreeSum = 0;
         long examples = 0;
-        for (Learner l : trainedNets) {
-            Examples ex = trainedSets.get(l);
-            Evaluation e = Trainer.evaluate(l.network, ex.inputs, ex.targets, ex.masks);
+        for (Trained t : trained) {
+            Examples ex = t.examples();
+            Evaluation e = Trainer.evaluate(t.network(), ex.inputs, ex.targets, ex.masks);
             maeSum += e.mae() * ex.inputs.length;
             agreeSum += e.agreement() * ex.inputs.length;
             examples += ex.inputs.length;

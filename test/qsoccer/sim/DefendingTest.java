@@ -6,7 +6,6 @@ import org.junit.jupiter.api.Test;
 
 import qsoccer.action.Action;
 import qsoccer.match.Match;
-import qsoccer.match.TeamSheet;
 import qsoccer.policy.Policy;
 import qsoccer.policy.RulePolicy;
 
@@ -26,9 +25,8 @@ class DefendingTest {
             Policy[] p = Drills.bystanders();
             p[CARRIER] = Drills.always(Action.DRIBBLE);
             p[DEFENDER] = new RulePolicy();
-            Simulation sim = new Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 90, seed, p);
+            Simulation sim = Drills.drill(p, seed);
             Match m = sim.match();
-            Drills.clearThePitch(m);
             Drills.park(m.player(CARRIER), -20, 0, 0);
             Drills.park(m.player(DEFENDER), -20 + dx, dy, Math.PI);
             m.giveBall(CARRIER);

@@ -3,6 +3,7 @@ package qsoccer.sim;
 import qsoccer.action.Action;
 import qsoccer.match.Match;
 import qsoccer.match.Player;
+import qsoccer.match.TeamSheet;
 import qsoccer.policy.Decision;
 import qsoccer.policy.Policy;
 
@@ -32,6 +33,13 @@ final class Drills {
             p[i] = always(Action.TURN_TO_BALL);
         }
         return p;
+    }
+
+    /** A 90-minute match of the default sheets on {@code seed}, its pitch cleared for a drill. */
+    static Simulation drill(Policy[] policies, long seed) {
+        Simulation sim = new Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 90, seed, policies);
+        clearThePitch(sim.match());
+        return sim;
     }
 
     /** Moves everybody out of play along the touchlines. */

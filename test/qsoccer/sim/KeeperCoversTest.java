@@ -9,7 +9,6 @@ import qsoccer.action.Action;
 import qsoccer.match.EventType;
 import qsoccer.match.Match;
 import qsoccer.match.Side;
-import qsoccer.match.TeamSheet;
 import qsoccer.policy.Policy;
 import qsoccer.policy.RulePolicy;
 
@@ -31,9 +30,8 @@ class KeeperCoversTest {
             Policy[] p = Drills.bystanders();
             p[CROSSER] = Drills.always(Action.CENTERING);
             p[KEEPER] = new RulePolicy();
-            Simulation sim = new Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 90, seed, p);
+            Simulation sim = Drills.drill(p, seed);
             Match m = sim.match();
-            Drills.clearThePitch(m);
             Drills.park(m.player(KEEPER), 53.5, 0, Math.PI);
             Drills.park(m.player(CROSSER), 25, 0, 0);
             m.giveBall(CROSSER);
@@ -59,9 +57,8 @@ class KeeperCoversTest {
         Policy[] p = Drills.bystanders();
         p[CROSSER] = Drills.always(Action.CENTERING);
         p[KEEPER] = new RulePolicy();
-        Simulation sim = new Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 90, 3, p);
+        Simulation sim = Drills.drill(p, 3);
         Match m = sim.match();
-        Drills.clearThePitch(m);
         Drills.park(m.player(KEEPER), 53.5, 0, Math.PI);
         Drills.park(m.player(CROSSER), 0, 0, 0);
         m.giveBall(CROSSER);

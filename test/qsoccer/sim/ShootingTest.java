@@ -8,7 +8,6 @@ import qsoccer.action.Action;
 import qsoccer.match.EventType;
 import qsoccer.match.Match;
 import qsoccer.match.Player;
-import qsoccer.match.TeamSheet;
 import qsoccer.policy.Policy;
 import qsoccer.policy.RulePolicy;
 
@@ -28,9 +27,8 @@ class ShootingTest {
             Policy[] p = Drills.bystanders();
             p[SHOOTER] = Drills.always(Action.NORMAL_SHOOT);
             p[KEEPER] = new RulePolicy();
-            Simulation sim = new Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 90, seed, p);
+            Simulation sim = Drills.drill(p, seed);
             Match m = sim.match();
-            Drills.clearThePitch(m);
             Drills.park(m.player(KEEPER), 53.5, 0, Math.PI);
             Player s = m.player(SHOOTER);
             Drills.park(s, x, y, Math.atan2(-y, 55 - x));
