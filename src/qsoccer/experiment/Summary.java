@@ -82,7 +82,7 @@ public final class Summary {
                     l.goalDiff().high(), l.variant().equals("rule") || l.variant().equals("random") ? "-"
                             : String.format(Locale.ROOT, "%,.0f", l.knowledge())));
         }
-        sb.append('\n').append(verdict(ls)).append('\n');
+        sb.append('\n').append(verdict(ls, rows)).append('\n');
         return sb.toString();
     }
 
@@ -105,9 +105,12 @@ public final class Summary {
      * Whether the thesis's claim holds here: the proposed technique learns to beat the rule team
      * faster than decomposition alone or transfer alone (judged on the share of points taken over
      * all blocks, a win 1 and a draw 1/2, the area under the learning curve; the goal difference
-     * breaks a tie) and gathers more knowledge.
+     * breaks a tie) and gathers more knowledge. A second sentence says whether the margins stand
+     * out from the spread over seeds: the variants train on the same seeds, so the per-seed
+     * differences in goal difference per match over the blocks get a t interval, and a margin is
+     * clear only when its interval excludes 0. Points alone can mislead when wins are rare.
      */
-    static String verdict(List<Line> ls) {
+    static String verdict(List<Line> ls, List<ResultRow> rows) {
         Line p = find(ls, "proposed");
         Line d = find(ls, "decomposition");
         Line t = find(ls, "transfer");
@@ -134,7 +137,39 @@ public final class Summary {
             head = "In this run the thesis's ordering does not hold: the proposed technique did not learn faster than "
                     + "both decomposition alone and transfer alone";
         }
-        return head + " (" + figures + ").";
+        return head + " (" + figures + "). " + margins(rows);
+    }
+
+    /** The sentence on the proposed technique's margins over decomposition and transfer. */
+    static String margins(List<ResultRow> rows) {
+        double[] dD = perSeedDifference(rows, "proposed", "decomposition");
+        double[] dT = perSeedDifference(rows, "proposed", "transfer");
+        if (dD.length < 2 || dT.length < 2) {
+            return "With fewer than two seeds the margins cannot be told from the spread over seeds.";
+        }
+        Stats.Interval vsD = Stats.meanInterval(dD);
+        Stats.Interval vsT = Stats.meanInterval(dT);
+        boolean clearD = vsD.low() > 0 || vsD.high() < 0;
+        boolean clearT = vsT.low() > 0 || vsT.high() < 0;
+        String how = clearD && clearT ? "Both margins are clear over the seeds"
+                : clearD || clearT ? "One margin is clear over the seeds, the other within their spread"
+                : "Both margins are within the spread over seeds";
+        return String.format(Locale.ROOT, "%s (per-seed difference in goal difference per match over the blocks, "
+                + "95 %% t interval: proposed minus decomposition %+.2f [%+.2f, %+.2f], minus transfer %+.2f [%+.2f, %+.2f]).",
+                how, vsD.mean(), vsD.low(), vsD.high(), vsT.mean(), vsT.low(), vsT.high());
+    }
+
+    /** For each seed that both variants ran: a's mean goal difference per match over its blocks minus b's. */
+    static double[] perSeedDifference(List<ResultRow> rows, String a, String b) {
+        return rows.stream().filter(r -> r.variant().equals(a)).mapToInt(ResultRow::seed).distinct().sorted()
+                .filter(seed -> rows.stream().anyMatch(r -> r.variant().equals(b) && r.seed() == seed))
+                .mapToDouble(seed -> meanGoalDiff(rows, a, seed) - meanGoalDiff(rows, b, seed)).toArray();
+    }
+
+    private static double meanGoalDiff(List<ResultRow> rows, String variant, int seed) {
+        return rows.stream().filter(r -> r.variant().equals(variant) && r.seed() == seed)
+                .mapToDouble(r -> (double) (r.goalsFor() - r.goalsAgainst()) / Math.max(1, r.matches()))
+                .average().orElse(Double.NaN);
     }
 
     private static boolean better(Line a, Line b) {

@@ -453,7 +453,7 @@ public final class Match {
             }
             // The intended receiver expects the ball and meets it with his full reach; anyone
             // else has to react to it, which a fast ball does not allow.
-            double reach = keeperHands ? keeperReach(p) : p.index == passReceiver ? p.footReach : interceptReach(p);
+            double reach = keeperHands ? keeperHandsReach(p, now) : p.index == passReceiver ? p.footReach : interceptReach(p);
             double t = Planar.closestT(p.x, p.y, prevBallX, prevBallY, ball.x, ball.y);
             double bx = prevBallX + t * (ball.x - prevBallX);
             double by = prevBallY + t * (ball.y - prevBallY);
@@ -581,8 +581,7 @@ public final class Match {
      */
     private void keeperReflex(double now) {
         Player k = players[keepers[players[shooter].side.opponent().ordinal()]];
-        double reaction = 0.25 - 0.15 * k.skills.fraction(Skill.RESPOND);
-        if (now < k.downUntil || now - shotTime < reaction || !isKeeperInOwnArea(k)) {
+        if (now < k.downUntil || now - shotTime < keeperReaction(k) || !isKeeperInOwnArea(k)) {
             return;
         }
         double goalX = -k.side.attackSign() * Pitch.HALF_LENGTH;
@@ -682,6 +681,36 @@ public final class Match {
     /** How far a keeper can reach with a dive: Jumping and Balance stretch it from 1.4 m to 2.4 m. */
     static double keeperReach(Player p) {
         return 1.4 + 0.6 * p.skills.fraction(Skill.JUMPING) + 0.4 * p.skills.fraction(Skill.BALANCE);
+    }
+
+    /** A keeper's reaction to a shot: 0.25 s for the slowest Respond, 0.1 s for the quickest. */
+    static double keeperReaction(Player k) {
+        return 0.25 - 0.15 * k.skills.fraction(Skill.RESPOND);
+    }
+
+    /** How fast a keeper's dive stretches his reach once he has reacted to a shot, in m/s. */
+    static final double DIVE_SPEED = 4.0;
+    /** A set keeper's reach before he dives: arms and legs spread where he stands. */
+    static final double SET_REACH = 1.4;
+
+    /**
+     * A keeper's reach with his hands now. Against an opponent's shot he needs his reaction time
+     * before he can dive, and the dive takes time to stretch out: until then only a ball that
+     * comes within his spread arms and legs is his. So a shot from close range, which arrives in
+     * a few tenths of a second, beats a reach that a shot from 20 m does not. Before, his full
+     * dive was there at once: central shots from 5-10 m with the nearest opponent 6 m away,
+     * against the random team, scored 20 % (real chances like them about half; two of 16 from
+     * under 5 m went in) and keepers saved 82 % of the shots on target in rule-against-rule
+     * matches (real keepers about 70 %); now 53 % (7 of 12 from under 5 m) and 79 %. A set
+     * keeper against an unopposed shot from 11 m or farther has the time to dive either way.
+     */
+    private double keeperHandsReach(Player k, double now) {
+        double full = keeperReach(k);
+        if (shooter < 0 || players[shooter].side == k.side) {
+            return full;
+        }
+        double diving = now - shotTime - keeperReaction(k);
+        return Math.min(full, SET_REACH + DIVE_SPEED * Math.max(0.0, diving));
     }
 
     private void keeperMeetsShot(Player k) {

@@ -2,6 +2,13 @@ package qsoccer.learn;
 
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
+import java.util.ArrayList;
+import java.util.List;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
+import java.util.stream.LongStream;
+
 import org.junit.jupiter.api.Test;
 
 import qsoccer.match.TeamSheet;
@@ -11,13 +18,14 @@ import qsoccer.sim.Seeds;
 
 /**
  * The learning as a whole, in small: a `proposed` team trained for 20 five-minute matches plays
- * the rule team clearly better than the untrained (random) team does. Three training seeds, each
- * evaluated over the same 40 matches as the random team, so that one unlucky seed does not decide.
- * Measured when written: goal difference -0.41 per match for the trained teams, -0.93 for the
- * random team (-37 over the 40 matches); the check asks for half that margin. Seeds 1-3 are
- * kind: over seeds 1-6 the trained teams gave -0.68 against -0.90 (seeds 4-6 no better than
- * random), so this guards the outcome of these three seeds against a change that breaks
- * learning, rather than proving that learning wins in general (see the README's thesis section).
+ * the rule team better than the untrained (random) team does. Six training seeds, each evaluated
+ * over the same 40 matches as the random team, so that no lucky or unlucky seed decides.
+ * Measured when written (keeper with a reaction-limited dive): goal difference -1.30 per match
+ * for the trained teams, -1.58 for the random team; seeds differ widely (-0.93 to -1.78). The
+ * check used three seeds before: on the earlier engine seeds 1-3 gave a margin of 0.52 but
+ * seeds 1-6 only 0.22, which this check would have failed, so three seeds said more about those
+ * seeds than about learning. It guards these six seeds' outcome against a change that breaks
+ * learning; it does not prove that learning wins in general (see the README's thesis section).
  */
 class LearningWorksTest {
     private static final int TRAINING_MATCHES = 20;
@@ -25,20 +33,26 @@ class LearningWorksTest {
     private static final double MINUTES = 5;
 
     @Test
-    void aTrainedProposedTeamBeatsTheRandomTeamsGoalDifference() {
+    void aTrainedProposedTeamBeatsTheRandomTeamsGoalDifference() throws Exception {
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         MatchSeries.Lineup rule = i -> Lineups.side("rule", away);
-        int trainedDiff = 0;
-        int seeds = 3;
-        for (long seed = 1; seed <= seeds; seed++) {
-            LearningTeam team = new LearningTeam(Variant.PROPOSED, home, seed);
-            for (int m = 0; m < TRAINING_MATCHES; m++) {
-                TrainingRun.trainOne(team, away, Seeds.derive(seed, Seeds.of("train"), m), MINUTES);
+        int seeds = 6;
+        // The seeds are independent, so two train at once (one per core); each is deterministic.
+        List<Long> seedList = LongStream.rangeClosed(1, seeds).boxed().toList();
+        int trainedDiff;
+        ExecutorService pool = Executors.newFixedThreadPool(2);
+        try {
+            List<Future<Integer>> diffs = new ArrayList<>();
+            for (long seed : seedList) {
+                diffs.add(pool.submit(() -> trainedGoalDifference(home, away, rule, seed)));
             }
-            MatchSeries.Result r = MatchSeries.play(home, i -> team.policies(0, false), away, rule,
-                    EVALUATION_MATCHES, LearningWorksTest::evaluationSeed, MINUTES, 2);
-            trainedDiff += r.goalsFor() - r.goalsAgainst();
+            trainedDiff = 0;
+            for (Future<Integer> d : diffs) {
+                trainedDiff += d.get();
+            }
+        } finally {
+            pool.shutdownNow();
         }
         MatchSeries.Result random = MatchSeries.play(home, i -> Lineups.side("random", home), away, rule,
                 EVALUATION_MATCHES, LearningWorksTest::evaluationSeed, MINUTES, 2);
@@ -46,6 +60,16 @@ class LearningWorksTest {
         double untrained = (random.goalsFor() - random.goalsAgainst()) / (double) EVALUATION_MATCHES;
         assertTrue(trained >= untrained + 0.25,
                 "goal difference per match: trained " + trained + ", random " + untrained);
+    }
+
+    private static int trainedGoalDifference(TeamSheet home, TeamSheet away, MatchSeries.Lineup rule, long seed) {
+        LearningTeam team = new LearningTeam(Variant.PROPOSED, home, seed);
+        for (int m = 0; m < TRAINING_MATCHES; m++) {
+            TrainingRun.trainOne(team, away, Seeds.derive(seed, Seeds.of("train"), m), MINUTES);
+        }
+        MatchSeries.Result r = MatchSeries.play(home, i -> team.policies(0, false), away, rule,
+                EVALUATION_MATCHES, LearningWorksTest::evaluationSeed, MINUTES, 1);
+        return r.goalsFor() - r.goalsAgainst();
     }
 
     private static long evaluationSeed(int i) {

@@ -14,7 +14,8 @@ import qsoccer.policy.RulePolicy;
 /**
  * A striker alone against a set keeper: the keeper is beaten now and then from the edge of
  * the box and more often from the penalty spot, as in real football (expected goals of an
- * unopposed shot about 0.2 from 16 m and 0.4 from 11 m), and hardly ever from 20 m out.
+ * unopposed shot about 0.2 from 16 m and 0.4 from 11 m), and hardly ever from 20 m out; from
+ * 6 m the ball is in before the keeper's dive has stretched out, so most such shots score.
  */
 class ShootingTest {
     private static final int SHOOTER = 9;  // home attacker, shooting at x = +55
@@ -65,5 +66,13 @@ class ShootingTest {
         assertTrue(spot > edge && edge > far, "11 m " + spot + ", 16 m " + edge + ", 20 m " + far);
         assertTrue(spot >= 0.25 && spot <= 0.6, "goals from 11 m: " + spot);
         assertTrue(far <= 0.2, "goals from 20 m: " + far);
+    }
+
+    @Test
+    void fromSixMetresTheKeeperHasNoTimeToDive() {
+        // Measured when written: 0.80 (200 shots); 0.025 when the full dive was there at once.
+        double close = goalShare(49, 0, 100);
+        double spot = goalShare(44, 0, 100);
+        assertTrue(close >= 0.5 && close > spot, "6 m " + close + ", 11 m " + spot);
     }
 }

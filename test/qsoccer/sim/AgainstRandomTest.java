@@ -1,0 +1,47 @@
+package qsoccer.sim;
+
+import static org.junit.jupiter.api.Assertions.assertTrue;
+
+import org.junit.jupiter.api.Test;
+
+import qsoccer.match.TeamSheet;
+import qsoccer.policy.Lineups;
+
+/**
+ * The rule team against the random team (issue "rule team"): over a fixed set of 10-minute
+ * matches it wins at least 90 % at home and away, and never loses more than it wins. Measured
+ * when written on these 25 seeds per side: 25 wins at home (115-2), 24 wins and a draw away
+ * (100-4); over 50 seeds per side (`match` seeds 1-50) 50 and 47 wins, 3 draws, no loss.
+ */
+class AgainstRandomTest {
+    private static final int MATCHES = 25;
+    private static final double MINUTES = 10;
+
+    private static long seed(int i) {
+        return Seeds.derive(11, Seeds.of("against-random"), i);
+    }
+
+    @Test
+    void theRuleTeamWinsAtHome() {
+        TeamSheet h = TeamSheet.defaultHome();
+        TeamSheet a = TeamSheet.defaultAway();
+        MatchSeries.Result r = MatchSeries.play(h, i -> Lineups.side("rule", h), a, i -> Lineups.side("random", a),
+                MATCHES, AgainstRandomTest::seed, MINUTES, 2);
+        check(r.wins(), r.losses(), r.matches(), r.line());
+    }
+
+    @Test
+    void theRuleTeamWinsAway() {
+        TeamSheet h = TeamSheet.defaultHome();
+        TeamSheet a = TeamSheet.defaultAway();
+        MatchSeries.Result r = MatchSeries.play(h, i -> Lineups.side("random", h), a, i -> Lineups.side("rule", a),
+                MATCHES, AgainstRandomTest::seed, MINUTES, 2);
+        // The result is the home side's: the rule team's wins are its losses.
+        check(r.losses(), r.wins(), r.matches(), r.line());
+    }
+
+    private static void check(int wins, int losses, int matches, String homeLine) {
+        assertTrue(wins >= 0.9 * matches && losses <= wins, "rule team " + wins + " wins, " + losses
+                + " losses of " + matches + " (home side: " + homeLine + ")");
+    }
+}
