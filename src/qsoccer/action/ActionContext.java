@@ -1,5 +1,6 @@
 package qsoccer.action;
 
+import qsoccer.geom.Num;
 import java.util.SplittableRandom;
 
 import qsoccer.geom.Angles;
@@ -65,7 +66,7 @@ public final class ActionContext {
             return match.ball().x;
         }
         Memory m = memories[p.index];
-        double dt = Math.min(BALL_EXTRAPOLATION_LIMIT, Math.max(0, now() - m.seenAt(Memory.BALL)));
+        double dt = Num.min(BALL_EXTRAPOLATION_LIMIT, Num.max(0, now() - m.seenAt(Memory.BALL)));
         return clampX(m.x(Memory.BALL) + m.ballVx() * dt * 0.8);
     }
 
@@ -74,7 +75,7 @@ public final class ActionContext {
             return match.ball().y;
         }
         Memory m = memories[p.index];
-        double dt = Math.min(BALL_EXTRAPOLATION_LIMIT, Math.max(0, now() - m.seenAt(Memory.BALL)));
+        double dt = Num.min(BALL_EXTRAPOLATION_LIMIT, Num.max(0, now() - m.seenAt(Memory.BALL)));
         return clampY(m.y(Memory.BALL) + m.ballVy() * dt * 0.8);
     }
 
@@ -83,12 +84,14 @@ public final class ActionContext {
         return hasBall(p) || memories[p.index].known(Memory.BALL, now());
     }
 
+    // Comparisons rather than Math.max/min, which cost about three times as much here (they sort
+    // out NaN and signed zeros); the result is the same for every input, NaN and -0.0 included.
     static double clampX(double x) {
-        return Math.max(-Pitch.HALF_LENGTH, Math.min(Pitch.HALF_LENGTH, x));
+        return x < -Pitch.HALF_LENGTH ? -Pitch.HALF_LENGTH : x > Pitch.HALF_LENGTH ? Pitch.HALF_LENGTH : x;
     }
 
     static double clampY(double y) {
-        return Math.max(-Pitch.HALF_WIDTH, Math.min(Pitch.HALF_WIDTH, y));
+        return y < -Pitch.HALF_WIDTH ? -Pitch.HALF_WIDTH : y > Pitch.HALF_WIDTH ? Pitch.HALF_WIDTH : y;
     }
 
     /** World x of an own-frame x' for p's side. */
@@ -121,7 +124,7 @@ public final class ActionContext {
         int s = p.side.attackSign();
         double x = f.homeX(p.slot, s * ballX(p), s * ballY(p));
         if (match.lastControl() == p.side.opponent() && p.role != Role.GK) {
-            x = Math.max(-Pitch.HALF_LENGTH + 8.0, x - (p.role == Role.ATT ? DROP_FORWARD : DROP_BLOCK));
+            x = Num.max(-Pitch.HALF_LENGTH + 8.0, x - (p.role == Role.ATT ? DROP_FORWARD : DROP_BLOCK));
         }
         return s * x;
     }
@@ -199,7 +202,7 @@ public final class ActionContext {
         double now = now();
         double lx = tx - p.x;
         double ly = ty - p.y;
-        double len2 = Math.max(1e-9, lx * lx + ly * ly);
+        double len2 = Num.max(1e-9, lx * lx + ly * ly);
         int first = oppFirst(p);
         for (int j = first; j < first + Match.TEAM_SIZE; j++) {
             if (!m.known(j, now)) {
@@ -207,7 +210,7 @@ public final class ActionContext {
             }
             double ox = m.x(j) - p.x;
             double oy = m.y(j) - p.y;
-            double t = Math.max(0, Math.min(1, (ox * lx + oy * ly) / len2));
+            double t = Num.max(0, Num.min(1, (ox * lx + oy * ly) / len2));
             double along = t * Math.sqrt(len2);
             double room = 1.5 + 0.12 * along;
             if (Planar.dist2(ox, oy, t * lx, t * ly) < room * room) {
@@ -226,7 +229,7 @@ public final class ActionContext {
         double now = now();
         double lx = tx - p.x;
         double ly = ty - p.y;
-        double len = Math.max(1e-9, Math.sqrt(lx * lx + ly * ly));
+        double len = Num.max(1e-9, Math.sqrt(lx * lx + ly * ly));
         double ux = lx / len;
         double uy = ly / len;
         int first = oppFirst(p);
@@ -283,14 +286,14 @@ public final class ActionContext {
         double awkward = (1.0 + off / Math.PI * 1.5) * (1.0 + 0.5 * p.speed() / p.topSpeed)
                 * (opponentGap(p, p.x, p.y) < PRESSURE_DISTANCE ? 1.5 : 1.0);
         // Power costs accuracy: a ball struck near one's hardest strays more than a firm pass.
-        double effort = 0.6 + 0.8 * Math.min(1.0, speed / maxKickSpeed(p));
+        double effort = 0.6 + 0.8 * Num.min(1.0, speed / maxKickSpeed(p));
         double dirSigma = Angles.rad(0.6 + 6.4 * (1 - acc)) * p.noiseScale * awkward * effort;
         double powSigma = (0.03 + 0.10 * (1 - pow)) * p.noiseScale;
         double dir = bearing + gauss() * dirSigma;
-        double el = Math.max(0, elevation + gauss() * dirSigma * 0.6);
+        double el = Num.max(0, elevation + gauss() * dirSigma * 0.6);
         double sp = speed * (1 + gauss() * powSigma);
         double cap = maxKickSpeed(p);
-        sp = Math.max(0.5, Math.min(cap, sp));
+        sp = Num.max(0.5, Num.min(cap, sp));
         double h = sp * Math.cos(el);
         int receiver = type == EventType.PASS ? p.actionTarget : -1;
         return match.kick(p.index, h * Math.cos(dir), h * Math.sin(dir), sp * Math.sin(el), spin,
@@ -310,7 +313,7 @@ public final class ActionContext {
 
     /** Speed for a lofted ball at an elevation to land at distance d. */
     double loftedSpeed(double d, double elevation) {
-        return match.physics().launchSpeedForCarry(Math.max(1.0, d), elevation);
+        return match.physics().launchSpeedForCarry(Num.max(1.0, d), elevation);
     }
 
     /** Bearing from p to (x, y). */

@@ -1,5 +1,6 @@
 package qsoccer.action;
 
+import qsoccer.geom.Num;
 import qsoccer.geom.Angles;
 import qsoccer.geom.Planar;
 import qsoccer.match.EventType;
@@ -99,7 +100,7 @@ final class Kicks {
                 return true;
             }
             double z = m.ball().z;
-            double maxZ = head ? p.headReachHeight : Math.min(p.headReachHeight, 2.2);
+            double maxZ = head ? p.headReachHeight : Num.min(p.headReachHeight, 2.2);
             // Contact is physical: the engine decides whether the ball is truly within his reach.
             if (z >= minZ && z <= maxZ && m.canPlayBall(p.index)) {
                 meet(c, p);
@@ -124,7 +125,7 @@ final class Kicks {
                 continue;
             }
             double d = Planar.dist(p.x, p.y, m.x(t), m.y(t));
-            double score = s * m.x(t) + (d >= 20 ? 100 : 0) + 0.5 * Math.min(10, c.opponentGap(p, m.x(t), m.y(t)));
+            double score = s * m.x(t) + (d >= 20 ? 100 : 0) + 0.5 * Num.min(10, c.opponentGap(p, m.x(t), m.y(t)));
             if (c.blockedAtTheFoot(p, m.x(t), m.y(t))) {
                 score -= 60;
             }
@@ -150,7 +151,7 @@ final class Kicks {
             double tx = m.x(t);
             double ty = m.y(t);
             double d = Planar.dist(p.x, p.y, tx, ty);
-            double score = 0.4 * s * (tx - p.x) - 0.15 * Math.abs(d - 15) + Math.min(8, c.opponentGap(p, tx, ty));
+            double score = 0.4 * s * (tx - p.x) - 0.15 * Math.abs(d - 15) + Num.min(8, c.opponentGap(p, tx, ty));
             if (d < 4 || d > 30) {
                 score -= 40;
             }
@@ -236,9 +237,9 @@ final class Kicks {
 
     /** Elevation for a driven ball at a speed to pass (dx metres away) at height tz. */
     static double driveElevation(double d, double speed, double tz, double z0) {
-        double t = d / Math.max(1.0, speed * 0.92);
+        double t = d / Num.max(1.0, speed * 0.92);
         double vz = (tz - z0) / t + 0.5 * G * t;
-        return Math.asin(Math.max(-0.3, Math.min(0.95, vz / speed)));
+        return Math.asin(Num.max(-0.3, Num.min(0.95, vz / speed)));
     }
 
     // ---- The actions ---------------------------------------------------------------------------
@@ -253,7 +254,7 @@ final class Kicks {
         @Override
         void strike(ActionContext c, Player p) {
             double d = Planar.dist(p.x, p.y, p.actionX, p.actionY);
-            double el = Angles.rad(24 + Math.min(12, d * 0.2));
+            double el = Angles.rad(24 + Num.min(12, d * 0.2));
             c.kick(p, ActionContext.bearing(p, p.actionX, p.actionY), c.loftedSpeed(d * 0.85, el), el, 0,
                     Skill.PASSING, Skill.SHOOT_POWER, action, EventType.PASS);
         }
@@ -345,7 +346,7 @@ final class Kicks {
 
         @Override
         void strike(ActionContext c, Player p) {
-            double d = Math.min(20, Planar.dist(p.x, p.y, p.actionX, p.actionY));
+            double d = Num.min(20, Planar.dist(p.x, p.y, p.actionX, p.actionY));
             double el = Angles.rad(30);
             c.kick(p, ActionContext.bearing(p, p.actionX, p.actionY), c.loftedSpeed(d, el), el, 0,
                     Skill.HEADING, Skill.JUMPING, action, EventType.PASS);
@@ -358,7 +359,7 @@ final class Kicks {
         void meet(ActionContext c, Player p) {
             aimAtMate(c, p, shortPassTarget(c, p), 1.0);
             double d = Planar.dist(p.x, p.y, p.actionX, p.actionY);
-            double sp = Math.min(6 + 10 * p.skills.fraction(Skill.HEADING), 4 + d * 0.6);
+            double sp = Num.min(6 + 10 * p.skills.fraction(Skill.HEADING), 4 + d * 0.6);
             c.kick(p, ActionContext.bearing(p, p.actionX, p.actionY), sp, Angles.rad(8), 0,
                     Skill.HEADING, Skill.JUMPING, Action.HEADING_PASS, EventType.PASS);
         }

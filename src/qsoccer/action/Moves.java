@@ -1,5 +1,6 @@
 package qsoccer.action;
 
+import qsoccer.geom.Num;
 import qsoccer.geom.Angles;
 import qsoccer.geom.Planar;
 import qsoccer.match.Player;
@@ -17,7 +18,7 @@ final class Moves {
      */
     static double positioningShare(Player p, double x, double y) {
         double d = Planar.dist(p.x, p.y, x, y);
-        return Math.min(0.85, 0.3 + d / 25.0);
+        return Num.min(0.85, 0.3 + d / 25.0);
     }
 
     /** Within this distance of the believed ball a player taking up a position keeps his eyes on it. */
@@ -115,15 +116,15 @@ final class Moves {
         if (p.role == Role.GK) {
             double dx = bx - gx;
             double dy = by;
-            double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
-            double out = Math.min(3.0, 0.12 * d + 0.5);
+            double d = Num.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+            double out = Num.min(3.0, 0.12 * d + 0.5);
             runTo(c, p, gx + dx / d * out, dy / d * out, 1.0);
             return false;
         }
         double dx = gx - bx;
         double dy = -by;
-        double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
-        double k = Math.min(4.0, d * 0.5) / d;
+        double d = Num.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+        double k = Num.min(4.0, d * 0.5) / d;
         runTo(c, p, bx + dx * k, by + dy * k, 1.0);
         return false;
     };
@@ -136,7 +137,7 @@ final class Moves {
         double hx = c.homeX(p);
         if (p.role == Role.DEF) {
             int s = p.side.attackSign();
-            hx = s * Math.min(s * hx, deepestKnownOpponent(c, p) - 2.0);
+            hx = s * Num.min(s * hx, deepestKnownOpponent(c, p) - 2.0);
         }
         return position(c, p, hx, c.homeY(p));
     };
@@ -159,7 +160,7 @@ final class Moves {
             double gx = ActionContext.ownGoalX(p);
             double dx = gx - ox;
             double dy = -oy;
-            double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+            double d = Num.max(1e-6, Math.sqrt(dx * dx + dy * dy));
             position(c, p, ox + dx / d * 2.0, oy + dy / d * 2.0);
             return false;
         }
@@ -182,8 +183,8 @@ final class Moves {
             double oy = m.y(p.actionTarget);
             double dx = c.ballX(p) - ox;
             double dy = c.ballY(p) - oy;
-            double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
-            double k = Math.min(1.5, d) / d;
+            double d = Num.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+            double k = Num.min(1.5, d) / d;
             runTo(c, p, ox + dx * k, oy + dy * k, 1.0);
             return false;
         }
@@ -217,7 +218,7 @@ final class Moves {
         double py = by + m.ballVy() * lead;
         double gx = ActionContext.ownGoalX(p) - px;
         double gy = -py;
-        double g = Math.max(1e-6, Math.sqrt(gx * gx + gy * gy));
+        double g = Num.max(1e-6, Math.sqrt(gx * gx + gy * gy));
         p.runTo(ActionContext.clampX(px + gx / g * 1.0), ActionContext.clampY(py + gy / g * 1.0), p.topSpeed);
         return false;
     };
@@ -234,14 +235,26 @@ final class Moves {
     static double interceptTime(Player p, double bx, double by, double vx, double vy, double offset) {
         double gx = ActionContext.ownGoalX(p);
         int steps = (int) Math.round(PURSUIT_HORIZON / PURSUIT_STEP);
+        if (offset == 0.0) {
+            // Meeting the ball itself (a tackle): the goal-side shift below is a signed zero, which
+            // leaves the distance as it is, so the square root that sizes it can go.
+            for (int k = 0; k <= steps; k++) {
+                double t = k * PURSUIT_STEP;
+                double reach = p.topSpeed * Num.max(0, t - 0.2) + 0.3;
+                if (Planar.dist2(p.x, p.y, bx + vx * t, by + vy * t) <= reach * reach) {
+                    return t;
+                }
+            }
+            return PURSUIT_HORIZON;
+        }
         for (int k = 0; k <= steps; k++) {
             double t = k * PURSUIT_STEP;
             double px = bx + vx * t;
             double py = by + vy * t;
             double ox = gx - px;
             double oy = -py;
-            double o = Math.max(1e-6, Math.sqrt(ox * ox + oy * oy));
-            double reach = p.topSpeed * Math.max(0, t - 0.2) + 0.3;
+            double o = Num.max(1e-6, Math.sqrt(ox * ox + oy * oy));
+            double reach = p.topSpeed * Num.max(0, t - 0.2) + 0.3;
             if (Planar.dist2(p.x, p.y, px + ox / o * offset, py + oy / o * offset) <= reach * reach) {
                 return t;
             }
@@ -258,13 +271,13 @@ final class Moves {
         int s = p.side.attackSign();
         double bx = s * c.ballX(p);
         double by = s * c.ballY(p);
-        double lineX = Math.min(s * c.homeX(p), bx - 3.0);
-        lineX = Math.min(lineX, deepestKnownOpponent(c, p) - 1.5);
-        lineX = Math.max(lineX, -Pitch.HALF_LENGTH + 3.0);
+        double lineX = Num.min(s * c.homeX(p), bx - 3.0);
+        lineX = Num.min(lineX, deepestKnownOpponent(c, p) - 1.5);
+        lineX = Num.max(lineX, -Pitch.HALF_LENGTH + 3.0);
         // Point at x' = lineX on the segment from the ball to the own goal centre, nudged to one's own side.
         double gx = -Pitch.HALF_LENGTH;
-        double t = (bx - lineX) / Math.max(1e-6, bx - gx);
-        double y = by + (0 - by) * Math.max(0, Math.min(1, t));
+        double t = (bx - lineX) / Num.max(1e-6, bx - gx);
+        double y = by + (0 - by) * Num.max(0, Num.min(1, t));
         y = 0.6 * y + 0.4 * s * c.homeY(p);
         position(c, p, s * lineX, s * y);
         return false;
@@ -279,7 +292,7 @@ final class Moves {
         double deepest = Pitch.HALF_LENGTH;
         for (int j = first; j < first + qsoccer.match.Match.TEAM_SIZE; j++) {
             if (j != keeper && m.known(j, c.now())) {
-                deepest = Math.min(deepest, s * m.x(j));
+                deepest = Num.min(deepest, s * m.x(j));
             }
         }
         return deepest;
@@ -301,8 +314,8 @@ final class Moves {
         }
         double dx = ActionContext.ownGoalX(p) - bx;
         double dy = -by;
-        double d = Math.max(1e-6, Math.sqrt(dx * dx + dy * dy));
-        double k = Math.min(behind, d * 0.6) / d;
+        double d = Num.max(1e-6, Math.sqrt(dx * dx + dy * dy));
+        double k = Num.min(behind, d * 0.6) / d;
         position(c, p, bx + dx * k, by + dy * k);
         return false;
     };
@@ -323,7 +336,7 @@ final class Moves {
             Memory m = c.memory(p.index);
             double ax = p.x - m.x(j);
             double ay = p.y - m.y(j);
-            double d = Math.max(1e-6, Math.sqrt(ax * ax + ay * ay));
+            double d = Num.max(1e-6, Math.sqrt(ax * ax + ay * ay));
             p.runTo(ActionContext.clampX(p.x + ax / d * 3), ActionContext.clampY(p.y + ay / d * 3), 2.5);
             return false;
         }
@@ -358,7 +371,7 @@ final class Moves {
         double bx = c.ballX(p);
         double by = c.ballY(p);
         double d = Planar.dist(p.x, p.y, bx, by);
-        double lead = Math.min(1.5, d / p.topSpeed);
+        double lead = Num.min(1.5, d / p.topSpeed);
         p.runTo(ActionContext.clampX(bx + m.ballVx() * lead * 0.7),
                 ActionContext.clampY(by + m.ballVy() * lead * 0.7), p.topSpeed);
         return false;
@@ -404,8 +417,8 @@ final class Moves {
      */
     static final Behaviour ATTACK_1 = (c, p) -> {
         double ballOwnX = p.side.attackSign() * c.ballX(p);
-        double tx = ActionContext.wx(p, Math.min(42.0, ballOwnX + 25.0));
-        double ty = ActionContext.wy(p, Math.max(-14, Math.min(14, p.ownY())));
+        double tx = ActionContext.wx(p, Num.min(42.0, ballOwnX + 25.0));
+        double ty = ActionContext.wy(p, Num.max(-14, Num.min(14, p.ownY())));
         if (c.hasBall(p)) {
             return dribbleTo(c, p, tx, ty, 1.0);
         }
@@ -417,7 +430,7 @@ final class Moves {
         int s = p.side.attackSign();
         double home = c.match().formation(p.side).baseY(p.slot);
         double wing = (home != 0 ? Math.signum(home) : (p.ownY() >= 0 ? 1 : -1)) * 30.0;
-        double tx = s * Math.min(45.0, p.ownX() + 15.0);
+        double tx = s * Num.min(45.0, p.ownX() + 15.0);
         double ty = s * wing;
         if (c.hasBall(p)) {
             return dribbleTo(c, p, tx, ty, 1.0);
@@ -440,7 +453,7 @@ final class Moves {
     /** 14: run with the ball at the opponent goal. */
     static final Behaviour DRIBBLE = (c, p) -> {
         int s = p.side.attackSign();
-        double tx = s * Math.min(p.ownX() + 10.0, Pitch.HALF_LENGTH - 6.0);
+        double tx = s * Num.min(p.ownX() + 10.0, Pitch.HALF_LENGTH - 6.0);
         double ty = s * (p.ownY() * 0.8);
         if (p.ownX() > Pitch.HALF_LENGTH - 8.0) {
             ty = s * (p.ownY() * 0.5);

@@ -1,5 +1,6 @@
 package qsoccer.match;
 
+import qsoccer.geom.Num;
 import java.util.List;
 
 /**
@@ -37,7 +38,7 @@ public final class Formation {
             roles[i] = r;
             int k = seen[r.ordinal()]++;
             int m = count[r.ordinal()];
-            double span = Math.min(44.0, 14.0 * (m - 1));
+            double span = Num.min(44.0, 14.0 * (m - 1));
             baseY[i] = m == 1 ? 0.0 : span / 2 - k * span / (m - 1);
             baseX[i] = switch (r) {
                 case GK -> GK_X;
@@ -86,7 +87,7 @@ public final class Formation {
 
     /** Kick-off x' of player k: the home position pulled into the own half. */
     public double kickOffX(int k) {
-        return Math.min(baseX[k], -1.5);
+        return Num.min(baseX[k], -1.5);
     }
 
     private static double clamp(double v, double lo, double hi) {

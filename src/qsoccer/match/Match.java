@@ -1,5 +1,6 @@
 package qsoccer.match;
 
+import qsoccer.geom.Num;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
@@ -276,7 +277,7 @@ public final class Match {
         if (now < p.downUntil) {
             // On the ground after a slide: friction stops him quickly.
             double s = p.speed();
-            double ns = Math.max(0, s - 12.0 * dt);
+            double ns = Num.max(0, s - 12.0 * dt);
             double f = s > 1e-9 ? ns / s : 0;
             p.vx *= f;
             p.vy *= f;
@@ -289,9 +290,9 @@ public final class Match {
                 // Running with the ball costs speed; Dribble wins some of it back.
                 max *= 0.65 + 0.15 * p.skills.fraction(Skill.DRIBBLE);
             }
-            double want = Math.min(p.targetSpeed, max);
+            double want = Num.min(p.targetSpeed, max);
             // Arrive: slow down so as to stop at the target.
-            double brake = Math.sqrt(2.0 * p.acceleration * Math.max(0, dist - 0.05));
+            double brake = Math.sqrt(2.0 * p.acceleration * Num.max(0, dist - 0.05));
             if (brake < want) {
                 want = brake;
             }
@@ -302,12 +303,12 @@ public final class Match {
                 wvy = dy / dist * want;
             }
             // Running other than forward is slower: backwards at 55 % of full speed.
-            double ch = Math.cos(p.heading);
-            double sh = Math.sin(p.heading);
+            double ch = p.cosHeading();
+            double sh = p.sinHeading();
             double wSpeed = Math.sqrt(wvx * wvx + wvy * wvy);
             if (wSpeed > 1e-9) {
                 double c = (wvx * ch + wvy * sh) / wSpeed;
-                double limit = max * (0.55 + 0.45 * Math.max(0.0, c));
+                double limit = max * (0.55 + 0.45 * Num.max(0.0, c));
                 if (wSpeed > limit) {
                     wvx *= limit / wSpeed;
                     wvy *= limit / wSpeed;
@@ -326,11 +327,11 @@ public final class Match {
             double maxTurn = p.turnRate * dt;
             double turn;
             if (p.facePoint) {
-                turn = turnToward(p.faceX - p.x, p.faceY - p.y, ch, sh, maxTurn);
+                turn = turnToward(p.faceX - p.x, p.faceY - p.y, ch, sh, maxTurn, p.cosTurnPerStep);
             } else if (p.faceFixed) {
                 turn = Angles.diff(p.faceHeading, p.heading);
             } else if (wSpeed > 0.3) {
-                turn = turnToward(wvx, wvy, ch, sh, maxTurn);
+                turn = turnToward(wvx, wvy, ch, sh, maxTurn, p.cosTurnPerStep);
             } else {
                 turn = 0;
             }
@@ -346,10 +347,10 @@ public final class Match {
         // Players may step a little over the lines, never far: the field is closed.
         double mx = Pitch.HALF_LENGTH + 1.0;
         double my = Pitch.HALF_WIDTH + 1.0;
-        if (p.x > mx) { p.x = mx; p.vx = Math.min(0, p.vx); }
-        if (p.x < -mx) { p.x = -mx; p.vx = Math.max(0, p.vx); }
-        if (p.y > my) { p.y = my; p.vy = Math.min(0, p.vy); }
-        if (p.y < -my) { p.y = -my; p.vy = Math.max(0, p.vy); }
+        if (p.x > mx) { p.x = mx; p.vx = Num.min(0, p.vx); }
+        if (p.x < -mx) { p.x = -mx; p.vx = Num.max(0, p.vx); }
+        if (p.y > my) { p.y = my; p.vy = Num.min(0, p.vy); }
+        if (p.y < -my) { p.y = -my; p.vy = Num.max(0, p.vy); }
     }
 
     /**
@@ -358,7 +359,7 @@ public final class Match {
      * clamps to that anyway). Within about 11 degrees the sine stands in for the angle (0.7 % off
      * at most). Both spare the arc tangent on almost every step.
      */
-    private static double turnToward(double dx, double dy, double ch, double sh, double maxTurn) {
+    private static double turnToward(double dx, double dy, double ch, double sh, double maxTurn, double cosMaxTurn) {
         double along = dx * ch + dy * sh;
         double across = ch * dy - sh * dx;
         double len = Math.sqrt(dx * dx + dy * dy);
@@ -370,7 +371,7 @@ public final class Match {
         }
         // Beyond maxTurn (< pi/2 at any turning rate here) whenever the direction is not within
         // maxTurn of the heading: along < len cos(maxTurn) on that side.
-        if (maxTurn < Math.PI / 2 && along < len * Math.cos(maxTurn)) {
+        if (maxTurn < Math.PI / 2 && along < len * cosMaxTurn) {
             return across >= 0 ? maxTurn : -maxTurn;
         }
         return Math.atan2(across, along);
@@ -422,8 +423,8 @@ public final class Match {
     }
 
     private void carryBall(Player p) {
-        ball.x = p.x + Math.cos(p.heading) * CARRY_OFFSET;
-        ball.y = p.y + Math.sin(p.heading) * CARRY_OFFSET;
+        ball.x = p.x + p.cosHeading() * CARRY_OFFSET;
+        ball.y = p.y + p.sinHeading() * CARRY_OFFSET;
         ball.z = ballParams.radius();
         ball.vx = p.vx;
         ball.vy = p.vy;
@@ -432,8 +433,8 @@ public final class Match {
         // A carried ball stays on the pitch even when the carrier leans over a line.
         double lx = Pitch.HALF_LENGTH - ballParams.radius();
         double ly = Pitch.HALF_WIDTH - ballParams.radius();
-        ball.x = Math.max(-lx, Math.min(lx, ball.x));
-        ball.y = Math.max(-ly, Math.min(ly, ball.y));
+        ball.x = Num.max(-lx, Num.min(lx, ball.x));
+        ball.y = Num.max(-ly, Num.min(ly, ball.y));
     }
 
     /** The player who can take a loose ball this step, if any, and whether his touch holds. */
@@ -492,7 +493,7 @@ public final class Match {
         double rvx = ball.vx - p.vx;
         double rvy = ball.vy - p.vy;
         double rel = Math.sqrt(rvx * rvx + rvy * rvy);
-        return p.footReach / (1.0 + Math.max(0.0, rel - 6.0) / 12.0);
+        return p.footReach / (1.0 + Num.max(0.0, rel - 6.0) / 12.0);
     }
 
     /** When an opponent is also within reach of the ball, the stronger challenge is likelier to win it. */
@@ -530,9 +531,9 @@ public final class Match {
         double technique = p.skills.fraction(Skill.TECHNIQUE);
         // Accept Ball: a comfortable ball is taken almost always; a fast or bouncing one less often.
         double comfort = 9.0 + 9.0 * accept;
-        double fail = 0.02 + 0.045 * Math.max(0, rel - comfort) + (height > 0.5 ? 0.12 * (1 - technique) : 0);
+        double fail = 0.02 + 0.045 * Num.max(0, rel - comfort) + (height > 0.5 ? 0.12 * (1 - technique) : 0);
         fail *= p.noiseScale;
-        if (rng.nextDouble() >= Math.min(0.85, fail)) {
+        if (rng.nextDouble() >= Num.min(0.85, fail)) {
             takeControl(p);
         } else {
             fumble(p, now);
@@ -545,7 +546,7 @@ public final class Match {
         double dir = Math.atan2(ball.vy, ball.vx) + Math.PI + (rng.nextDouble() - 0.5) * Math.PI * 1.4;
         ball.vx = Math.cos(dir) * speed;
         ball.vy = Math.sin(dir) * speed;
-        ball.vz = Math.max(0, ball.vz) * 0.3;
+        ball.vz = Num.max(0, ball.vz) * 0.3;
         ball.spin = 0;
         p.noTouchUntil = now + NO_TOUCH_AFTER_FUMBLE;
         lastToucher = p.index;
@@ -594,7 +595,7 @@ public final class Match {
         }
         double y = ball.y + ball.vy * t;
         double limit = Pitch.GOAL_HALF_WIDTH + 0.5;
-        y = Math.max(-limit, Math.min(limit, y));
+        y = Num.max(-limit, Num.min(limit, y));
         // With the ball in flight there is time for a step or two, not a run: the dive
         // (his reach) covers the rest.
         k.runTo(k.x, y, KEEPER_STEP_SPEED);
@@ -629,8 +630,8 @@ public final class Match {
         double ty = ball.y + t * (y - ball.y);
         // Within his area (a little inside its edges), where his hands are allowed.
         double inner = Pitch.HALF_LENGTH - Pitch.PENALTY_DEPTH + 0.5;
-        tx = goalX > 0 ? Math.max(inner, tx) : Math.min(-inner, tx);
-        ty = Math.max(-Pitch.PENALTY_HALF_WIDTH + 0.5, Math.min(Pitch.PENALTY_HALF_WIDTH - 0.5, ty));
+        tx = goalX > 0 ? Num.max(inner, tx) : Num.min(-inner, tx);
+        ty = Num.max(-Pitch.PENALTY_HALF_WIDTH + 0.5, Num.min(Pitch.PENALTY_HALF_WIDTH - 0.5, ty));
         k.runTo(tx, ty, k.topSpeed);
     }
 
@@ -660,8 +661,8 @@ public final class Match {
                 return;
             }
             double d = physics.rollingDistance(h);
-            endX = Math.max(-Pitch.HALF_LENGTH, Math.min(Pitch.HALF_LENGTH, ball.x + ball.vx / h * d));
-            endY = Math.max(-Pitch.HALF_WIDTH, Math.min(Pitch.HALF_WIDTH, ball.y + ball.vy / h * d));
+            endX = Num.max(-Pitch.HALF_LENGTH, Num.min(Pitch.HALF_LENGTH, ball.x + ball.vx / h * d));
+            endY = Num.max(-Pitch.HALF_WIDTH, Num.min(Pitch.HALF_WIDTH, ball.y + ball.vy / h * d));
         }
         double t = Planar.closestT(r.x, r.y, ball.x, ball.y, endX, endY);
         double tx = ball.x + t * (endX - ball.x);
@@ -710,7 +711,7 @@ public final class Match {
             return full;
         }
         double diving = now - shotTime - keeperReaction(k);
-        return Math.min(full, SET_REACH + DIVE_SPEED * Math.max(0.0, diving));
+        return Num.min(full, SET_REACH + DIVE_SPEED * Num.max(0.0, diving));
     }
 
     private void keeperMeetsShot(Player k) {
@@ -723,9 +724,9 @@ public final class Match {
         double dist = Planar.dist(k.x, k.y, ball.x, ball.y);
         double speed = ball.speed();
         // Catching: sure hands (Accept Ball, Balance) against a fast shot at full stretch.
-        double pCatch = 0.75 + 0.2 * (accept + balance) / 2 - 0.025 * Math.max(0, speed - 12)
-                - 0.25 * Math.max(0, dist - 0.8);
-        pCatch = Math.max(0.05, Math.min(0.97, pCatch / k.noiseScale));
+        double pCatch = 0.75 + 0.2 * (accept + balance) / 2 - 0.025 * Num.max(0, speed - 12)
+                - 0.25 * Num.max(0, dist - 0.8);
+        pCatch = Num.max(0.05, Num.min(0.97, pCatch / k.noiseScale));
         emit(EventType.SAVE, k.side, k.index, s.index, 0, onTarget);
         shooter = -1;
         if (rng.nextDouble() < pCatch) {
@@ -852,11 +853,11 @@ public final class Match {
         double pWin = 0.55 + 0.6 * (attack - defend) - 0.15 * (1 - facing);
         // An inconsistent tackler's odds are spread toward a coin toss.
         pWin = 0.5 + (pWin - 0.5) / t.noiseScale;
-        pWin = Math.max(0.1, Math.min(0.9, pWin));
+        pWin = Num.max(0.1, Num.min(0.9, pWin));
         if (rng.nextDouble() >= pWin) {
             // Beaten: he needs a moment to recover before he can turn and chase.
             t.noTouchUntil = now + NO_TOUCH_AFTER_FAILED_TACKLE;
-            t.downUntil = Math.max(t.downUntil, now + BEATEN_PAUSE);
+            t.downUntil = Num.max(t.downUntil, now + BEATEN_PAUSE);
             emit(EventType.TACKLE, t.side, i, c.index, actionId, false);
             return true;
         }
@@ -933,7 +934,7 @@ public final class Match {
                     double r = Math.sqrt(ox * ox + oy * oy);
                     double minR = Pitch.CENTRE_CIRCLE_RADIUS + 0.5;
                     if (r < minR) {
-                        ox = -Math.sqrt(Math.max(0, minR * minR - oy * oy));
+                        ox = -Math.sqrt(Num.max(0, minR * minR - oy * oy));
                     }
                 }
                 p.x = sign * ox;

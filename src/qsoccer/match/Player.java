@@ -23,6 +23,8 @@ public final class Player {
     public final double topSpeed;
     public final double acceleration;
     public final double turnRate;
+    /** {@code Math.cos(turnRate * Match.DT)}: the cosine of the most he can turn in one step. */
+    final double cosTurnPerStep;
     public final double footReach;
     public final double headReachHeight;
     public final double decisionInterval;
@@ -37,6 +39,11 @@ public final class Player {
     public double vy;
     /** Facing, radians counter-clockwise from +x. */
     public double heading;
+    // cos and sin of the heading, with the heading they belong to: the step, the senses and the
+    // encoder all need them, and a heading often stays as it was from one use to the next.
+    private double trigHeading = Double.NaN;
+    private double cosHeading;
+    private double sinHeading;
 
     // Movement command, written by behaviours.
     public double targetX;
@@ -87,6 +94,29 @@ public final class Player {
         // Flair: sees 40 m to 70 m ahead.
         viewRange = 40.0 + 30.0 * skills.fraction(Skill.FLAIR);
         noiseScale = 1.4 - 0.6 * skills.fraction(Skill.CONSISTENCE);
+        cosTurnPerStep = Math.cos(turnRate * Match.DT);
+    }
+
+    /** {@code Math.cos(heading)}, computed once per heading. */
+    public double cosHeading() {
+        if (heading != trigHeading) {
+            refreshTrig();
+        }
+        return cosHeading;
+    }
+
+    /** {@code Math.sin(heading)}, computed once per heading. */
+    public double sinHeading() {
+        if (heading != trigHeading) {
+            refreshTrig();
+        }
+        return sinHeading;
+    }
+
+    private void refreshTrig() {
+        cosHeading = Math.cos(heading);
+        sinHeading = Math.sin(heading);
+        trigHeading = heading;
     }
 
     /** Speed over the ground. */

@@ -1,5 +1,6 @@
 package qsoccer.perception;
 
+import qsoccer.geom.Num;
 import static qsoccer.perception.Inputs.*;
 
 import qsoccer.geom.Angles;
@@ -85,8 +86,8 @@ public final class Encoder {
                 knownOpp |= 1 << j;
             }
         }
-        double hx = Math.cos(me.heading);
-        double hy = Math.sin(me.heading);
+        double hx = me.cosHeading();
+        double hy = me.sinHeading();
         for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
             if (!mem.known(j, now)) {
                 continue;
@@ -229,10 +230,10 @@ public final class Encoder {
     static boolean laneFree(double ax, double ay, double bx, double by, int oppFirst, int knownOpp, Memory mem) {
         double c = LANE_CLEARANCE;
         double c2 = c * c;
-        double minX = Math.min(ax, bx) - c;
-        double maxX = Math.max(ax, bx) + c;
-        double minY = Math.min(ay, by) - c;
-        double maxY = Math.max(ay, by) + c;
+        double minX = Num.min(ax, bx) - c;
+        double maxX = Num.max(ax, bx) + c;
+        double minY = Num.min(ay, by) - c;
+        double maxY = Num.max(ay, by) + c;
         for (int m = knownOpp; m != 0; m &= m - 1) {
             int j = oppFirst + Integer.numberOfTrailingZeros(m);
             double px = mem.x(j);

@@ -1,5 +1,6 @@
 package qsoccer.perception;
 
+import qsoccer.geom.Num;
 import java.util.SplittableRandom;
 
 import qsoccer.geom.Angles;
@@ -36,8 +37,8 @@ public final class Sensors {
     public static void perceive(Match m, int self, Memory mem, SplittableRandom rng) {
         double now = m.time();
         Player me = m.player(self);
-        double hx = Math.cos(me.heading);
-        double hy = Math.sin(me.heading);
+        double hx = me.cosHeading();
+        double hy = me.sinHeading();
         mem.startPerception(now);
         mem.see(self, me.x, me.y, now, Memory.AROUND);
         for (int j = 0; j < Match.PLAYERS; j++) {
@@ -69,7 +70,7 @@ public final class Sensors {
             }
             double dist = Math.sqrt((b.x - me.x) * (b.x - me.x) + (b.y - me.y) * (b.y - me.y));
             double z = b.z + Gaussian.next(rng) * 0.5 * sigma(dist);
-            mem.seeBallMotion(Math.max(0, z), vx, vy);
+            mem.seeBallMotion(Num.max(0, z), vx, vy);
         }
     }
 

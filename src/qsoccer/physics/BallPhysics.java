@@ -1,5 +1,6 @@
 package qsoccer.physics;
 
+import qsoccer.geom.Num;
 import static qsoccer.physics.Flight.SPIN;
 import static qsoccer.physics.Flight.VX;
 import static qsoccer.physics.Flight.VY;
@@ -190,20 +191,20 @@ public final class BallPhysics {
             return 0;
         }
         double g = params.gravity();
-        double va = Math.min(MAX_LAUNCH_SPEED, Math.sqrt(distance * g / Math.sin(2 * elevationRad)));
+        double va = Num.min(MAX_LAUNCH_SPEED, Math.sqrt(distance * g / Math.sin(2 * elevationRad)));
         double fa = freeCarry(va, elevationRad) - distance;
         if (Math.abs(fa) <= 1e-6 * distance) {
             return va;
         }
         // Carry grows roughly as v^2, which gives a second guess close to the answer.
-        double vb = Math.min(MAX_LAUNCH_SPEED, va * Math.sqrt(distance / Math.max(1e-9, fa + distance)));
+        double vb = Num.min(MAX_LAUNCH_SPEED, va * Math.sqrt(distance / Num.max(1e-9, fa + distance)));
         if (vb == va) {
             return va;
         }
         double fb = freeCarry(vb, elevationRad) - distance;
         for (int i = 0; i < 30 && Math.abs(fb) > 1e-5 * distance && fb != fa; i++) {
             double vc = vb - fb * (vb - va) / (fb - fa);
-            vc = Math.max(0.5 * vb, Math.min(Math.min(2 * vb, MAX_LAUNCH_SPEED), vc));
+            vc = Num.max(0.5 * vb, Num.min(Num.min(2 * vb, MAX_LAUNCH_SPEED), vc));
             va = vb;
             fa = fb;
             vb = vc;
@@ -376,7 +377,7 @@ public final class BallPhysics {
             double dy = s1[Y] - s0[Y];
             double dz = s1[Z] - s0[Z];
             double chord = Math.sqrt(dx * dx + dy * dy + dz * dz);
-            n = (int) Math.min(MAX_SAMPLES, Math.max(2, Math.ceil(chord / FRAME_SAMPLE_SPACING)));
+            n = (int) Num.min(MAX_SAMPLES, Num.max(2, Math.ceil(chord / FRAME_SAMPLE_SPACING)));
         }
         for (int m = mask; m != 0; m &= m - 1) {
             int e = Integer.numberOfTrailingZeros(m);
@@ -454,24 +455,24 @@ public final class BallPhysics {
         } else {
             double v0 = s0[VX] * s0[VX] + s0[VY] * s0[VY] + s0[VZ] * s0[VZ];
             double v1 = s1[VX] * s1[VX] + s1[VY] * s1[VY] + s1[VZ] * s1[VZ];
-            double w = Math.max(Math.abs(s0[SPIN]), Math.abs(s1[SPIN]));
-            margin = 0.01 + 0.125 * flight.maxAccel(Math.sqrt(Math.max(v0, v1)), w) * segH * segH;
+            double w = Num.max(Math.abs(s0[SPIN]), Math.abs(s1[SPIN]));
+            margin = 0.01 + 0.125 * flight.maxAccel(Math.sqrt(Num.max(v0, v1)), w) * segH * segH;
             if (s1[Z] < r - TOL) {
                 mask |= Surfaces.GROUND_MASK;
             }
         }
-        double maxY = Math.max(s0[Y], s1[Y]) + margin;
-        double minY = Math.min(s0[Y], s1[Y]) - margin;
+        double maxY = Num.max(s0[Y], s1[Y]) + margin;
+        double minY = Num.min(s0[Y], s1[Y]) - margin;
         if (maxY > surfaces.sideY) {
             mask |= Surfaces.SIDE_POS_MASK;
         }
         if (minY < -surfaces.sideY) {
             mask |= Surfaces.SIDE_NEG_MASK;
         }
-        double maxX = Math.max(s0[X], s1[X]) + margin;
-        double minX = Math.min(s0[X], s1[X]) - margin;
-        double maxZ = Math.max(s0[Z], s1[Z]) + margin;
-        double minZ = Math.min(s0[Z], s1[Z]) - margin;
+        double maxX = Num.max(s0[X], s1[X]) + margin;
+        double minX = Num.min(s0[X], s1[X]) - margin;
+        double maxZ = Num.max(s0[Z], s1[Z]) + margin;
+        double minZ = Num.min(s0[Z], s1[Z]) - margin;
         mask |= surfaces.goalSurfaces(0, minX, maxX, minY, maxY, minZ, maxZ);
         mask |= surfaces.goalSurfaces(1, -maxX, -minX, minY, maxY, minZ, maxZ);
         return mask;

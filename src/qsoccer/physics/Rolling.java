@@ -1,5 +1,7 @@
 package qsoccer.physics;
 
+import qsoccer.geom.Num;
+
 /**
  * Exact straight-line rolling under dv/dt = -(a + k v^2): constant friction deceleration a plus
  * quadratic drag k. Closed forms rather than integration, so a rolling ball stops exactly where
@@ -31,7 +33,7 @@ final class Rolling {
 
     /** Starts a roll at speed v0 (m/s). */
     void begin(double speed0) {
-        v0 = Math.max(0, speed0);
+        v0 = Num.max(0, speed0);
         v0OverS = s > 0 ? v0 / s : 0;
     }
 
@@ -53,9 +55,9 @@ final class Rolling {
                 speed = v0;
                 return;
             }
-            double tt = Math.min(t, v0 / a);
+            double tt = Num.min(t, v0 / a);
             distance = v0 * tt - 0.5 * a * tt * tt;
-            speed = Math.max(0, v0 - a * tt);
+            speed = Num.max(0, v0 - a * tt);
             return;
         }
         if (a <= 0) {
@@ -122,7 +124,7 @@ final class Rolling {
      * dv/dx = -(a + k v^2)/v, a + k v0^2 = (a + k v1^2) e^{2kd}.
      */
     double speedToReach(double d, double v1) {
-        double u = Math.max(0, v1);
+        double u = Num.max(0, v1);
         if (d <= 0) {
             return u;
         }

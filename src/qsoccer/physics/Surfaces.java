@@ -1,5 +1,6 @@
 package qsoccer.physics;
 
+import qsoccer.geom.Num;
 import static qsoccer.physics.Flight.SPIN;
 import static qsoccer.physics.Flight.VX;
 import static qsoccer.physics.Flight.VY;
@@ -206,11 +207,11 @@ final class Surfaces {
         cx = sg * Pitch.HALF_LENGTH;
         int kind = (e - GOAL_BASE) % PER_GOAL;
         if (kind == BAR) {
-            cy = Math.max(-postAxisY, Math.min(postAxisY, y));
+            cy = Num.max(-postAxisY, Num.min(postAxisY, y));
             cz = barAxisZ;
         } else {
             cy = kind == POST_POS ? postAxisY : -postAxisY;
-            cz = Math.max(0, Math.min(barAxisZ, z));
+            cz = Num.max(0, Num.min(barAxisZ, z));
         }
         double dx = x - cx;
         double dy = y - cy;
@@ -280,7 +281,7 @@ final class Surfaces {
         double vh = Math.sqrt(s[VX] * s[VX] + s[VY] * s[VY]);
         if (vh > 0) {
             // Friction at the impact can take no more than mu times the normal impulse.
-            double loss = Math.min((1 - tangentialRetention) * vh,
+            double loss = Num.min((1 - tangentialRetention) * vh,
                     bounceFriction * (1 + groundRestitution) * -vzIn);
             double scale = (vh - loss) / vh;
             s[VX] *= scale;
