@@ -191,8 +191,9 @@ final class Moves {
     };
 
     /**
-     * 6: press the ball carrier: run at him and stop 1 m short, facing him; a loose ball he runs
-     * onto. Only the player nearest the ball presses; one who knows a teammate nearer covers.
+     * 6: press the ball carrier: cut him off 1 m goal-side of the first point of his run that one
+     * can reach, and once within 1.2 m of the ball stand facing it; a loose ball he runs onto.
+     * Only the player nearest the ball presses; one who knows a teammate nearer covers.
      */
     static final Behaviour DEFENSE_1 = (c, p) -> {
         if (!firstToBall(c, p)) {

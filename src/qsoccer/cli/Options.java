@@ -59,7 +59,7 @@ final class Options {
                     }
                     o.values.put(name, v);
                 } else {
-                    throw new BadInputException(command + ": unknown option " + a.split("=", 2)[0]
+                    throw new BadInputException("unknown option " + a.split("=", 2)[0]
                             + " (see " + command + " --help)");
                 }
             } else {
@@ -140,7 +140,7 @@ final class Options {
     /** Refuses positional words where a command takes none. */
     void noPositional() {
         if (!positional.isEmpty()) {
-            throw new BadInputException(command + ": unexpected argument \"" + positional.get(0)
+            throw new BadInputException("unexpected argument \"" + positional.get(0)
                     + "\" (see " + command + " --help)");
         }
     }

@@ -1,11 +1,14 @@
 package qsoccer.cli;
 
+import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Set;
+import java.util.stream.Stream;
 
+import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.ModelFolder;
@@ -70,6 +73,11 @@ final class TrainCommand implements Command {
         }
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
+        ModelFolder.recover(dir);
+        if (Files.isDirectory(dir) && !Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST)) && !isEmpty(dir)) {
+            // Saving replaces the folder: refuse to swallow a folder of other files.
+            throw new BadInputException("--model: " + dir + " is not empty and holds no model");
+        }
         LearningTeam team;
         if (Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST))) {
             team = ModelFolder.load(dir, home);
@@ -109,5 +117,13 @@ final class TrainCommand implements Command {
                 team.filterNanos() / 1e9, team.networkNanos() / 1e9);
         out.println("model written to " + dir);
         return 0;
+    }
+
+    private static boolean isEmpty(Path dir) {
+        try (Stream<Path> entries = Files.list(dir)) {
+            return entries.findAny().isEmpty();
+        } catch (IOException e) {
+            throw new BadInputException("--model: cannot read " + dir + ": " + AtomicFiles.describe(e));
+        }
     }
 }

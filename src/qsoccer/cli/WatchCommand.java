@@ -32,7 +32,7 @@ final class WatchCommand implements Command {
             viewer's speed (1/4x-16x); pausing the viewer pauses the match, and what
             has been played can be stepped back through. Same options as match.
 
-              --home P          home policy: rule, random (default rule)
+              --home P          home policy: rule, random or a model folder (default rule)
               --away P          away policy (default rule)
               --home-sheet F    team sheet CSV replacing the default home sheet
               --away-sheet F    team sheet CSV replacing the default away sheet

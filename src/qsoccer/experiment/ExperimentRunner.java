@@ -224,6 +224,7 @@ public final class ExperimentRunner {
             TeamSheet home = TeamSheet.defaultHome();
             TeamSheet away = TeamSheet.defaultAway();
             Path state = stateDir(name, seed);
+            ModelFolder.recover(state);
             LearningTeam team = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
                     ? ModelFolder.load(state, home) : new LearningTeam(variant, home, runSeed());
             int t = config.trainPerBlock();

@@ -11,6 +11,7 @@ import java.util.Arrays;
 import java.util.regex.Pattern;
 
 import qsoccer.io.AtomicFiles;
+import qsoccer.io.LineEnds;
 import qsoccer.io.BadInputException;
 
 /**
@@ -64,6 +65,7 @@ public final class ExperienceFile {
      *     file is missing, unreadable or not in the format
      */
     public static QTable read(Path file) {
+        LineEnds.requireFinalLineEnd(file);
         QTable table = new QTable();
         LongIndex rows = new LongIndex();
         int[] firstLine = new int[rows.capacity()];
@@ -167,10 +169,19 @@ public final class ExperienceFile {
         return a;
     }
 
+    /**
+     * Most visits a datum may have: far more than any training gives, and low enough that adding
+     * two (as transfer does) or one more visit cannot overflow an int.
+     */
+    public static final int MAX_FREQUENCY = 1_000_000_000;
+
     private static int frequency(Path file, int lineNo, String s) {
         int f = positiveInt(s);
         if (f < 1) {
             throw bad(file, lineNo, column(2), quote(s) + " is not a positive integer");
+        }
+        if (f > MAX_FREQUENCY) {
+            throw bad(file, lineNo, column(2), quote(s) + " is more than " + MAX_FREQUENCY + " visits");
         }
         return f;
     }

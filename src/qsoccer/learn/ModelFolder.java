@@ -4,11 +4,14 @@ import java.io.IOException;
 import java.io.Reader;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
+import java.nio.file.LinkOption;
 import java.nio.file.Path;
+import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.Locale;
 import java.util.Properties;
+import java.util.stream.Stream;
 
 import qsoccer.action.Action;
 import qsoccer.io.AtomicFiles;
@@ -21,8 +24,9 @@ import qsoccer.perception.Inputs;
 /**
  * A trained team on disk (SPEC Files, Model): {@code manifest.properties}, one
  * {@code experience-<number>.csv} per learner and, with the network switch, one
- * {@code network-<number>.txt}. The manifest is written last, so a folder without one is not a
- * model (an interrupted save leaves no half model).
+ * {@code network-<number>.txt}. A save writes the whole model into a hidden sibling folder and
+ * then swaps it in by renaming, so an interrupted save leaves the old model or the new one, never
+ * old and new files side by side (see {@link #save}).
  */
 public final class ModelFolder {
     /** The manifest's format version this qsoccer writes and reads. */
@@ -31,13 +35,76 @@ public final class ModelFolder {
 
     private ModelFolder() {}
 
-    /** Writes the team into {@code dir} (created if needed). */
+    /**
+     * Writes the team into {@code dir}, replacing the model there (created if needed). The files
+     * go into the hidden sibling {@code .<name>.saving}; then an existing {@code dir} is renamed
+     * to {@code .<name>.old}, the new folder renamed to {@code dir}, and the old one deleted. A
+     * run stopped between the two renames leaves a complete model in {@code .<name>.saving},
+     * which {@link #recover} (called by {@link #load}) moves into place.
+     */
     public static void save(LearningTeam team, Path dir) {
+        Path abs = dir.toAbsolutePath();
+        Path saving = sibling(abs, "saving");
+        Path old = sibling(abs, "old");
         try {
-            Files.createDirectories(dir);
+            deleteTree(saving);
+            Files.createDirectories(saving);
         } catch (IOException e) {
-            throw new BadInputException("cannot create model folder " + dir + ": " + AtomicFiles.describe(e));
+            throw new BadInputException("cannot create model folder " + saving + ": " + AtomicFiles.describe(e));
         }
+        writeInto(team, saving);
+        try {
+            if (Files.exists(abs)) {
+                deleteTree(old);
+                Files.move(abs, old, StandardCopyOption.ATOMIC_MOVE);
+            }
+            Files.move(saving, abs, StandardCopyOption.ATOMIC_MOVE);
+            deleteTree(old);
+        } catch (IOException e) {
+            throw new BadInputException("cannot save model folder " + dir + ": " + AtomicFiles.describe(e));
+        }
+    }
+
+    /**
+     * Finishes a save that stopped between its two renames: when {@code dir} is missing and its
+     * {@code .<name>.saving} sibling holds a complete model (a manifest), moves it into place.
+     */
+    public static void recover(Path dir) {
+        Path abs = dir.toAbsolutePath();
+        Path saving = sibling(abs, "saving");
+        if (Files.exists(abs) || !Files.isRegularFile(saving.resolve(MANIFEST))) {
+            return;
+        }
+        try {
+            Files.move(saving, abs, StandardCopyOption.ATOMIC_MOVE);
+            deleteTree(sibling(abs, "old"));
+        } catch (IOException e) {
+            throw new BadInputException("cannot finish the interrupted save of model folder " + dir + ": "
+                    + AtomicFiles.describe(e));
+        }
+    }
+
+    private static Path sibling(Path abs, String what) {
+        Path parent = abs.getParent();
+        String name = "." + abs.getFileName() + "." + what;
+        return parent == null ? Path.of(name) : parent.resolve(name);
+    }
+
+    private static void deleteTree(Path p) throws IOException {
+        if (!Files.exists(p, LinkOption.NOFOLLOW_LINKS)) {
+            return;
+        }
+        if (Files.isDirectory(p, LinkOption.NOFOLLOW_LINKS)) {
+            try (Stream<Path> children = Files.list(p)) {
+                for (Path c : (Iterable<Path>) children::iterator) {
+                    deleteTree(c);
+                }
+            }
+        }
+        Files.delete(p);
+    }
+
+    private static void writeInto(LearningTeam team, Path dir) {
         List<String> numbers = new ArrayList<>();
         for (Learner l : team.learners()) {
             numbers.add(Integer.toString(l.number));
@@ -75,6 +142,10 @@ public final class ModelFolder {
 
     /** Reads a model saved by {@link #save} for a team of this sheet; every problem is one line. */
     public static LearningTeam load(Path dir, TeamSheet sheet) {
+        recover(dir);
+        if (Files.isRegularFile(dir)) {
+            throw new BadInputException(dir + " is a file, not a model folder");
+        }
         if (!Files.isDirectory(dir)) {
             throw new BadInputException("model folder " + dir + " does not exist");
         }
@@ -98,6 +169,21 @@ public final class ModelFolder {
         }
         Variant v = new Variant(bool(p, manifest, "decompose"), bool(p, manifest, "transfer"),
                 bool(p, manifest, "network"));
+        String named = required(p, manifest, "variant");
+        Variant byName;
+        try {
+            byName = Variant.parse(named);
+        } catch (BadInputException e) {
+            throw new BadInputException(manifest + ": " + e.getMessage());
+        }
+        if (!byName.equals(v)) {
+            throw new BadInputException(manifest + ": variant " + named + " does not match decompose=" + v.decompose()
+                    + ", transfer=" + v.transfer() + ", network=" + v.network());
+        }
+        nonNegative(p, manifest, "knowledge");
+        nonNegative(p, manifest, "training_set");
+        share(p, manifest, "mae");
+        share(p, manifest, "agreement");
         long seed = longValue(p, manifest, "seed");
         int matches = intValue(p, manifest, "matches_trained");
         if (matches < 0) {
@@ -138,6 +224,30 @@ public final class ModelFolder {
                         + Inputs.toString(in) + " (input 3, I have ball, is " + (Inputs.get(in, 3) ? 1 : 0) + ")");
             }
         });
+    }
+
+    /** An optional count (the manifest's knowledge and training-set size): a whole number, not negative. */
+    private static void nonNegative(Properties p, Path file, String key) {
+        if (p.getProperty(key) != null && longValue(p, file, key) < 0) {
+            throw new BadInputException(file + ": " + key + " must not be negative, got " + p.getProperty(key).trim());
+        }
+    }
+
+    /** An optional share (MAE, agreement): empty, or a number from 0 to 1. */
+    private static void share(Properties p, Path file, String key) {
+        String s = p.getProperty(key, "").trim();
+        if (s.isEmpty()) {
+            return;
+        }
+        double d;
+        try {
+            d = Double.parseDouble(s);
+        } catch (NumberFormatException e) {
+            throw new BadInputException(file + ": " + key + " must be a number from 0 to 1, got \"" + s + "\"");
+        }
+        if (!(d >= 0 && d <= 1)) {
+            throw new BadInputException(file + ": " + key + " must be a number from 0 to 1, got " + s);
+        }
     }
 
     private static String required(Properties p, Path file, String key) {

@@ -8,6 +8,7 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import qsoccer.io.AtomicFiles;
+import qsoccer.io.LineEnds;
 import qsoccer.io.BadInputException;
 
 /**
@@ -56,6 +57,7 @@ public final class NetworkFile {
      * {@link BadInputException} that names the file (and the line and field where that applies).
      */
     public static Network read(Path file, int expectIn, int expectHidden, int expectOut) {
+        LineEnds.requireFinalLineEnd(file);
         try (BufferedReader r = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
             return parse(new Lines(file, r), expectIn, expectHidden, expectOut);
         } catch (NoSuchFileException e) {

@@ -61,6 +61,15 @@ class LearningCommandsTest {
     }
 
     @Test
+    void trainRefusesAFolderOfOtherFiles() throws IOException {
+        Path sheets = Files.createDirectories(tmp.resolve("sheets"));
+        Files.writeString(sheets.resolve("home.csv"), "keep me\n");
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "1", "--minutes",
+                "0.25", "--model", sheets.toString(), "--quiet"), "is not empty and holds no model");
+        assertEquals("keep me\n", Files.readString(sheets.resolve("home.csv")));
+    }
+
+    @Test
     void badModelsAreOneLine() throws IOException {
         MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", tmp.resolve("none").toString()), "none");
         Path empty = Files.createDirectories(tmp.resolve("empty"));

@@ -40,7 +40,7 @@ class ExperienceFileTest {
                 case 3 -> rng.nextInt(11) * 10.0;
                 default -> i % 2 == 0 ? -0.0 : Double.MIN_VALUE;
             };
-            t.put(rng.nextLong(1L << 35), 1 + rng.nextInt(28), 1 + rng.nextInt(Integer.MAX_VALUE), r);
+            t.put(rng.nextLong(1L << 35), 1 + rng.nextInt(28), 1 + rng.nextInt(ExperienceFile.MAX_FREQUENCY), r);
         }
         Path f = dir.resolve(ExperienceFile.fileName(7));
         ExperienceFile.write(t, f);
@@ -71,14 +71,31 @@ class ExperienceFileTest {
     }
 
     @Test
-    void readsAHandWrittenFileWithoutFinalNewline() throws IOException {
+    void readsAHandWrittenFileInAnyRowOrder() throws IOException {
         Path f = dir.resolve("experience-1.csv");
-        Files.writeString(f, ExperienceFile.HEADER + "\n" + ROW + "\n" + ZEROS + ",28,1,-1e3");
+        Files.writeString(f, ExperienceFile.HEADER + "\n" + ROW + "\n" + ZEROS + ",28,1,-1e3\n");
         QTable t = ExperienceFile.read(f);
         assertEquals(2, t.size());
         assertEquals(45.5, t.q(1L | 1L << 34, 3));
         assertEquals(2, t.visits(1L | 1L << 34, 3));
         assertEquals(-1000.0, t.q(0, 28));
+    }
+
+    @Test
+    void refusesAFileCutInTheMiddleOfItsLastLine() throws IOException {
+        // Every file qsoccer writes ends with a line end; "-1e3" cut from "-1e30" would parse.
+        Path f = dir.resolve("experience-1.csv");
+        Files.writeString(f, ExperienceFile.HEADER + "\n" + ROW + "\n" + ZEROS + ",28,1,-1e3");
+        BadInputException e = assertThrows(BadInputException.class, () -> ExperienceFile.read(f));
+        assertTrue(e.getMessage().contains("has no line end, so the file looks truncated"), e.getMessage());
+    }
+
+    @Test
+    void refusesAFrequencyBeyondTheCap() throws IOException {
+        Path f = dir.resolve("experience-1.csv");
+        Files.writeString(f, ExperienceFile.HEADER + "\n" + ZEROS + ",28," + (ExperienceFile.MAX_FREQUENCY + 1L) + ",1.0\n");
+        BadInputException e = assertThrows(BadInputException.class, () -> ExperienceFile.read(f));
+        assertTrue(e.getMessage().contains("line 2, column 3 (frequency)"), e.getMessage());
     }
 
     @Test
@@ -138,7 +155,7 @@ class ExperienceFileTest {
                 + " 10000000000000000000000000000000001 and action 3 (first at line 2)",
         "H|" + ZEROS + ",3,2,4|" + ZEROS + ",3,2,--4|; 3, column 4 (avg_reward); '--4' is not a finite number",
         "H|" + ROW + "|" + ZEROS + ",1|; 3, column 3; missing frequency",
-        "H|" + ZEROS + ",3,2,1.0|" + "00000000000000000\u00e90000000000000000,3,2,1.0; 3, column 1 (inputs); character 18 is",
+        "H|" + ZEROS + ",3,2,1.0|" + "00000000000000000\u00e90000000000000000,3,2,1.0|; 3, column 1 (inputs); character 18 is",
     })
     void refusals(String text, String line, String tail) throws IOException {
         Path f = dir.resolve("experience-3.csv");
