@@ -16,11 +16,9 @@ import qsoccer.nn.Trainer;
 import qsoccer.nn.Evaluation;
 import qsoccer.perception.Inputs;
 import qsoccer.policy.ExplorePolicy;
-import qsoccer.policy.NetworkPolicy;
 import qsoccer.policy.Policy;
 import qsoccer.policy.RandomPolicy;
 import qsoccer.policy.RulePolicy;
-import qsoccer.policy.TablePolicy;
 import qsoccer.sim.Seeds;
 
 /**

@@ -9,7 +9,7 @@ public final class RandomPolicy implements Policy {
     }
 
     /** The action id of the k-th (0-based) set bit of a mask. */
-    static int pickUniform(int mask, int k) {
+    public static int pickUniform(int mask, int k) {
         int m = mask;
         for (int i = 0; i < k; i++) {
             m &= m - 1;

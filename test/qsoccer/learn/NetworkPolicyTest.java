@@ -1,4 +1,4 @@
-package qsoccer.policy;
+package qsoccer.learn;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
 
@@ -8,6 +8,7 @@ import org.junit.jupiter.api.Test;
 
 import qsoccer.action.Action;
 import qsoccer.nn.Network;
+import qsoccer.policy.Decision;
 
 /** The network policy's cache changes no choice: it equals the network's best legal output. */
 class NetworkPolicyTest {

@@ -1,6 +1,8 @@
-package qsoccer.policy;
+package qsoccer.learn;
 
 import qsoccer.nn.Network;
+import qsoccer.policy.Decision;
+import qsoccer.policy.Policy;
 
 /**
  * The 35-35-28 network as a player's brain: the legal action with the highest output. The

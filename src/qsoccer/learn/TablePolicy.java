@@ -1,7 +1,10 @@
-package qsoccer.policy;
+package qsoccer.learn;
 
 import qsoccer.action.Action;
 import qsoccer.knowledge.QTable;
+import qsoccer.policy.Decision;
+import qsoccer.policy.Policy;
+import qsoccer.policy.RandomPolicy;
 
 /**
  * Greedy on an averaged Q table: the legal action with the highest average reward seen in this
