@@ -13,7 +13,12 @@ import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.nio.file.attribute.PosixFilePermissions;
 
-/** Writes files through a temporary sibling and a rename, so a reader never sees half a file. */
+/**
+ * Writes files through a temporary sibling and a rename, so a reader never sees half a file and a
+ * run that is stopped (Ctrl-C, a kill, a crash of the JVM) leaves the old file or the new one.
+ * The data is not forced to the disk before the rename: an experiment writes thousands of files,
+ * and a sync each would cost more than the protection against a power cut is worth here.
+ */
 public final class AtomicFiles {
     private AtomicFiles() {}
 
