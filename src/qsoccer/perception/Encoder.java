@@ -161,14 +161,19 @@ public final class Encoder {
             }
             double tx = mem.x(t);
             double ty = mem.y(t);
+            double tox = sign * tx;
+            double toy = sign * ty;
+            boolean ahead = Planar.dist(tox, toy, Pitch.HALF_LENGTH, 0) <= myGoalDist - THROUGH_GAIN;
+            // Once one lane is free, only a teammate well ahead can still change an input (27):
+            // the lanes to the others need no test.
+            if (canPass && !ahead) {
+                continue;
+            }
             if (!laneFree(me.x, me.y, tx, ty, oppFirst, knownOpp, mem)) {
                 continue;
             }
             canPass = true;
-            double tox = sign * tx;
-            double toy = sign * ty;
-            if (Planar.dist(tox, toy, Pitch.HALF_LENGTH, 0) <= myGoalDist - THROUGH_GAIN
-                    && spaceInFront(tox, toy, sign, oppFirst, knownOpp, mem)) {
+            if (ahead && spaceInFront(tox, toy, sign, oppFirst, knownOpp, mem)) {
                 through = true;
             }
         }
