@@ -66,8 +66,7 @@ public final class ActionContext {
             return match.ball().x;
         }
         Memory m = memories[p.index];
-        double dt = Num.min(BALL_EXTRAPOLATION_LIMIT, Num.max(0, now() - m.seenAt(Memory.BALL)));
-        return clampX(m.x(Memory.BALL) + m.ballVx() * dt * 0.8);
+        return clampX(m.x(Memory.BALL) + m.ballVx() * sinceBallSeen(m) * 0.8);
     }
 
     double ballY(Player p) {
@@ -75,8 +74,12 @@ public final class ActionContext {
             return match.ball().y;
         }
         Memory m = memories[p.index];
-        double dt = Num.min(BALL_EXTRAPOLATION_LIMIT, Num.max(0, now() - m.seenAt(Memory.BALL)));
-        return clampY(m.y(Memory.BALL) + m.ballVy() * dt * 0.8);
+        return clampY(m.y(Memory.BALL) + m.ballVy() * sinceBallSeen(m) * 0.8);
+    }
+
+    /** How long the remembered ball has rolled on since it was seen, up to the extrapolation limit. */
+    private double sinceBallSeen(Memory m) {
+        return Num.min(BALL_EXTRAPOLATION_LIMIT, Num.max(0, now() - m.seenAt(Memory.BALL)));
     }
 
     /** Whether p knows where the ball is (memory younger than 3 s, or at his feet). */

@@ -113,10 +113,18 @@ final class Kicks {
 
     // ---- Targets -----------------------------------------------------------------------------
 
-    /** Most advanced known teammate at least 20 m away (else the most advanced known one). */
-    static int longPassTarget(ActionContext c, Player p) {
+    /**
+     * How well known teammate {@code t}, remembered at (tx, ty), suits a pass by p; NaN leaves him
+     * out. Implementations are stateless constants, so a search allocates nothing.
+     */
+    @FunctionalInterface
+    interface MateScore {
+        double score(ActionContext c, Player p, int t, double tx, double ty);
+    }
+
+    /** The known teammate (as p remembers him) with the highest score, ties to the first; -1 if none. */
+    static int bestKnownMate(ActionContext c, Player p, MateScore scorer) {
         Memory m = c.memory(p.index);
-        int s = p.side.attackSign();
         int best = -1;
         double bestScore = -1e9;
         int first = ActionContext.mateFirst(p);
@@ -124,78 +132,65 @@ final class Kicks {
             if (t == p.index || !m.known(t, c.now())) {
                 continue;
             }
-            double d = Planar.dist(p.x, p.y, m.x(t), m.y(t));
-            double score = s * m.x(t) + (d >= 20 ? 100 : 0) + 0.5 * Num.min(10, c.opponentGap(p, m.x(t), m.y(t)));
-            if (c.blockedAtTheFoot(p, m.x(t), m.y(t))) {
-                score -= 60;
-            }
+            double score = scorer.score(c, p, t, m.x(t), m.y(t));
             if (score > bestScore) {
                 bestScore = score;
                 best = t;
             }
         }
         return best;
+    }
+
+    /** Long pass: the most advanced, at least 20 m away, with room around him, not marked at the passer's feet. */
+    private static final MateScore LONG_PASS_SCORE = (c, p, t, tx, ty) -> {
+        double d = Planar.dist(p.x, p.y, tx, ty);
+        double score = p.side.attackSign() * tx + (d >= 20 ? 100 : 0) + 0.5 * Num.min(10, c.opponentGap(p, tx, ty));
+        return c.blockedAtTheFoot(p, tx, ty) ? score - 60 : score;
+    };
+
+    /** Short pass: forward, about 15 m, free lane and room, never the keeper or toward the own goal. */
+    private static final MateScore SHORT_PASS_SCORE = (c, p, t, tx, ty) -> {
+        double d = Planar.dist(p.x, p.y, tx, ty);
+        double score = 0.4 * p.side.attackSign() * (tx - p.x) - 0.15 * Math.abs(d - 15) + Num.min(8, c.opponentGap(p, tx, ty));
+        if (d < 4 || d > 30) {
+            score -= 40;
+        }
+        if (!c.laneSafe(p, tx, ty)) {
+            score -= 25;
+        }
+        if (c.match().player(t).role == Role.GK) {
+            score -= 10;
+        }
+        if (ActionContext.towardOwnGoal(p, tx, ty)) {
+            score -= 50;
+        }
+        return score;
+    };
+
+    /** Through pass: at least 5 m ahead, with open space 7 m in front of him, not too far. */
+    private static final MateScore THROUGH_SCORE = (c, p, t, tx, ty) -> {
+        int s = p.side.attackSign();
+        double gain = s * (tx - p.x);
+        if (gain < 5) {
+            return Double.NaN;
+        }
+        double lx = tx + s * 7;
+        return gain * 0.3 + c.opponentGap(p, lx, ty) - 0.1 * Planar.dist(p.x, p.y, lx, ty);
+    };
+
+    /** Most advanced known teammate at least 20 m away (else the most advanced known one). */
+    static int longPassTarget(ActionContext c, Player p) {
+        return bestKnownMate(c, p, LONG_PASS_SCORE);
     }
 
     /** The best known teammate 4-30 m away with a free lane, forward preferred; else the nearest known one. */
     static int shortPassTarget(ActionContext c, Player p) {
-        Memory m = c.memory(p.index);
-        int s = p.side.attackSign();
-        int best = -1;
-        double bestScore = -1e9;
-        int first = ActionContext.mateFirst(p);
-        for (int t = first; t < first + Match.TEAM_SIZE; t++) {
-            if (t == p.index || !m.known(t, c.now())) {
-                continue;
-            }
-            double tx = m.x(t);
-            double ty = m.y(t);
-            double d = Planar.dist(p.x, p.y, tx, ty);
-            double score = 0.4 * s * (tx - p.x) - 0.15 * Math.abs(d - 15) + Num.min(8, c.opponentGap(p, tx, ty));
-            if (d < 4 || d > 30) {
-                score -= 40;
-            }
-            if (!c.laneSafe(p, tx, ty)) {
-                score -= 25;
-            }
-            if (c.match().player(t).role == Role.GK) {
-                score -= 10;
-            }
-            if (ActionContext.towardOwnGoal(p, tx, ty)) {
-                score -= 50;
-            }
-            if (score > bestScore) {
-                bestScore = score;
-                best = t;
-            }
-        }
-        return best;
+        return bestKnownMate(c, p, SHORT_PASS_SCORE);
     }
 
-    /** The best-placed known teammate well ahead, for a ball into the space in front of him. */
+    /** The best-placed known teammate well ahead, for a ball into the space in front of him; else a short pass's. */
     static int throughTarget(ActionContext c, Player p) {
-        Memory m = c.memory(p.index);
-        int s = p.side.attackSign();
-        int best = -1;
-        double bestScore = -1e9;
-        int first = ActionContext.mateFirst(p);
-        for (int t = first; t < first + Match.TEAM_SIZE; t++) {
-            if (t == p.index || !m.known(t, c.now())) {
-                continue;
-            }
-            double tx = m.x(t);
-            double ty = m.y(t);
-            double gain = s * (tx - p.x);
-            if (gain < 5) {
-                continue;
-            }
-            double lx = tx + s * 7;
-            double score = gain * 0.3 + c.opponentGap(p, lx, ty) - 0.1 * Planar.dist(p.x, p.y, lx, ty);
-            if (score > bestScore) {
-                bestScore = score;
-                best = t;
-            }
-        }
+        int best = bestKnownMate(c, p, THROUGH_SCORE);
         return best >= 0 ? best : shortPassTarget(c, p);
     }
 

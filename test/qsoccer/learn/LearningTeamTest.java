@@ -100,18 +100,7 @@ class LearningTeamTest {
     @Test
     void modelFolderRoundTripGivesIdenticalDecisions() {
         LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
-        SplittableRandom r = new SplittableRandom(4);
-        for (Learner l : t.learners()) {
-            for (int i = 0; i < 200; i++) {
-                long in = r.nextLong() & ((1L << 35) - 1);
-                int mask = Action.legalMask((in & 4L) != 0);
-                int a;
-                do {
-                    a = 1 + r.nextInt(28);
-                } while (!Action.inMask(mask, a));
-                l.table.update(in, a, r.nextInt(101));
-            }
-        }
+        Teams.fillRandomly(t, new SplittableRandom(4), 200);
         t.afterMatch();
         Path dir = tmp.resolve("model");
         ModelFolder.save(t, dir);

@@ -13,7 +13,6 @@ import java.util.SplittableRandom;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
-import qsoccer.action.Action;
 import qsoccer.io.BadInputException;
 import qsoccer.match.TeamSheet;
 
@@ -24,18 +23,7 @@ class ModelFolderTest {
 
     private static LearningTeam team(Variant v, long seed) {
         LearningTeam t = new LearningTeam(v, TeamSheet.defaultHome(), seed);
-        SplittableRandom r = new SplittableRandom(seed);
-        for (Learner l : t.learners()) {
-            for (int i = 0; i < 50; i++) {
-                long in = r.nextLong() & ((1L << 35) - 1);
-                int mask = Action.legalMask((in & 4L) != 0);
-                int a;
-                do {
-                    a = 1 + r.nextInt(28);
-                } while (!Action.inMask(mask, a));
-                l.table.update(in, a, r.nextInt(101));
-            }
-        }
+        Teams.fillRandomly(t, new SplittableRandom(seed), 50);
         t.afterMatch();
         return t;
     }
