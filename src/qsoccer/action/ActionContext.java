@@ -87,7 +87,7 @@ public final class ActionContext {
         return hasBall(p) || memories[p.index].known(Memory.BALL, now());
     }
 
-    // Comparisons rather than Math.max/min, which cost about three times as much here (they sort
+    // Comparisons rather than Math.max/min, which cost two to three times as much here (they sort
     // out NaN and signed zeros); the result is the same for every input, NaN and -0.0 included.
     static double clampX(double x) {
         return x < -Pitch.HALF_LENGTH ? -Pitch.HALF_LENGTH : x > Pitch.HALF_LENGTH ? Pitch.HALF_LENGTH : x;

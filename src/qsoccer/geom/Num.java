@@ -3,7 +3,7 @@ package qsoccer.geom;
 /**
  * {@code Math.max} and {@code Math.min} for doubles, with the same result for every pair of
  * arguments (NaN and signed zeros included), written as comparisons: on the JDK 17 HotSpot here
- * the library versions cost about three times as much in the hot loops of a step.
+ * the library versions cost two to three times as much in the hot loops of a step.
  */
 public final class Num {
     private Num() {}
