@@ -42,7 +42,10 @@ public enum Action {
     THROUGH_PASS(17, "Through pass", Type.PASSING, WithBall.YES),
     /** A lofted cross into the opponent penalty area (Crossing, Curve). */
     CENTERING(18, "Centering", Type.PASSING, WithBall.YES),
-    /** Head the ball on to a teammate: meet a ball in the air, or with it at the feet, flick it on (Heading, Jumping). */
+    /**
+     * Head the ball on to a teammate: meet a ball in the air, or with it at the feet, flick it on
+     * (Heading, Jumping). While an opponent holds the ball (19, 23-25): hold the defensive line.
+     */
     HEADING_PASS(19, "Heading", Type.PASSING, WithBall.EITHER),
     /** A driven shot at the corner away from the keeper (Shoot Accuracy, Shoot Power). */
     NORMAL_SHOOT(20, "Normal shoot", Type.SHOOTING, WithBall.YES),
@@ -50,11 +53,11 @@ public enum Action {
     LONG_SHOOT(21, "Long shoot", Type.SHOOTING, WithBall.YES),
     /** A chip that drops under the bar (Technique, Curve). */
     LOOP_SHOOT(22, "Loop shoot", Type.SHOOTING, WithBall.YES),
-    /** Strike the ball first time (a half-volley from the feet) (Technique, Shoot Power). */
+    /** Strike the ball first time (a half-volley from the feet) (Technique, Shoot Power); see 19 without it. */
     VOLLEY_SHOOT(23, "Volley shoot", Type.SHOOTING, WithBall.EITHER),
-    /** Head the ball at goal (Heading, Jumping). */
+    /** Head the ball at goal (Heading, Jumping); see 19 without it. */
     HEADING_SHOOT(24, "Heading", Type.SHOOTING, WithBall.EITHER),
-    /** A bicycle kick at goal (Technique, Jumping, Balance). */
+    /** A bicycle kick at goal (Technique, Jumping, Balance); see 19 without it. */
     OVERHEAD_KICK(25, "Over head kick", Type.SHOOTING, WithBall.EITHER),
     /** Close in on the carrier and tackle within 1.4 m (Tackle, Aggressive, Strength). */
     TACKLE(26, "Tackle", Type.INTERCEPTION, WithBall.NO),

@@ -10,8 +10,9 @@ import qsoccer.policy.Lineups;
 /**
  * The rule team against the random team (issue "rule team"): over a fixed set of 10-minute
  * matches it wins at least 90 % at home and away, and never loses more than it wins. Measured
- * when written on these 25 seeds per side: 25 wins at home (115-2), 24 wins and a draw away
- * (100-4); over 50 seeds per side (`match` seeds 1-50) 50 and 47 wins, 3 draws, no loss.
+ * when written on these 25 seeds per side: 25 wins at home (99-2) and 25 away (100-1); over 50
+ * seeds per side (`match` seeds 1-50) 49 wins and a draw at home (184-6), 49 wins and a loss
+ * away (192-8).
  */
 class AgainstRandomTest {
     private static final int MATCHES = 25;
