@@ -169,6 +169,27 @@ class SensorsTest {
     }
 
     @Test
+    @DisplayName("behind him the around-sense ends exactly at 4 m")
+    void aroundSenseBoundaryBehind() {
+        SplittableRandom rng = new SplittableRandom(22);
+        for (double rel : new double[] {180, 135, -100, 91}) {
+            Scene s = new Scene(HOME_MID).place(-20, 0, 0).parkOthers(AWAY_DEF);
+            Player me = s.me();
+            double a = me.heading + Angles.rad(rel);
+            // Step outward one ulp at a time from just inside 4 m to just beyond it.
+            double d = Math.nextDown(Sensors.AROUND_RANGE);
+            for (int k = 0; k < 4; k++, d = Math.nextUp(d)) {
+                s.put(AWAY_DEF, me.x + d * Math.cos(a), me.y + d * Math.sin(a), 0);
+                s.perceive(rng);
+                double dx = s.match.player(AWAY_DEF).x - me.x;
+                double dy = s.match.player(AWAY_DEF).y - me.y;
+                boolean within = Math.sqrt(dx * dx + dy * dy) <= Sensors.AROUND_RANGE;
+                assertEquals(within, s.mem.seenNow(AWAY_DEF), "bearing " + rel + ", distance " + d);
+            }
+        }
+    }
+
+    @Test
     @DisplayName("beyond the view range nothing is seen; near the limit some are missed; well inside none")
     void rangeAndMisses() {
         Scene probe = observerWithOpponent(0, 10, 0);
