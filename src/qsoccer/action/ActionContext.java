@@ -1,9 +1,9 @@
 package qsoccer.action;
 
-import qsoccer.geom.Num;
 import java.util.SplittableRandom;
 
 import qsoccer.geom.Angles;
+import qsoccer.geom.Num;
 import qsoccer.geom.Planar;
 import qsoccer.match.EventType;
 import qsoccer.match.Formation;

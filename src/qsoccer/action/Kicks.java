@@ -1,7 +1,7 @@
 package qsoccer.action;
 
-import qsoccer.geom.Num;
 import qsoccer.geom.Angles;
+import qsoccer.geom.Num;
 import qsoccer.geom.Planar;
 import qsoccer.match.EventType;
 import qsoccer.match.Match;

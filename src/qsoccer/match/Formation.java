@@ -1,7 +1,8 @@
 package qsoccer.match;
 
-import qsoccer.geom.Num;
 import java.util.List;
+
+import qsoccer.geom.Num;
 
 /**
  * Home positions of a team's players in the team's own frame (own goal at x' = -55), from the

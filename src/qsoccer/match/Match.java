@@ -1,11 +1,11 @@
 package qsoccer.match;
 
-import qsoccer.geom.Num;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
 
 import qsoccer.geom.Angles;
+import qsoccer.geom.Num;
 import qsoccer.geom.Planar;
 import qsoccer.physics.Ball;
 import qsoccer.physics.BallParameters;
@@ -231,9 +231,9 @@ public final class Match {
             receiverReflex();
         }
         for (Player p : players) {
-            movePlayer(p, now);
+            Motion.move(p, now, controller == p.index);
         }
-        separatePlayers();
+        Motion.separate(players);
         if (controller >= 0) {
             carryBall(players[controller]);
         } else {
@@ -269,156 +269,6 @@ public final class Match {
         } else if (half == 2 && t >= 2 * halfLength - 1e-9) {
             over = true;
             emit(EventType.FULL_TIME, null, -1, -1, 0, true);
-        }
-    }
-
-    private void movePlayer(Player p, double now) {
-        double dt = DT;
-        if (now < p.downUntil) {
-            // On the ground after a slide: friction stops him quickly.
-            double s = p.speed();
-            double ns = Num.max(0, s - 12.0 * dt);
-            double f = s > 1e-9 ? ns / s : 0;
-            p.vx *= f;
-            p.vy *= f;
-        } else {
-            double dx = p.targetX - p.x;
-            double dy = p.targetY - p.y;
-            double dist = Math.sqrt(dx * dx + dy * dy);
-            double max = p.topSpeed;
-            if (controller == p.index) {
-                // Running with the ball costs speed; Dribble wins some of it back.
-                max *= 0.65 + 0.15 * p.skills.fraction(Skill.DRIBBLE);
-            }
-            double want = Num.min(p.targetSpeed, max);
-            // Arrive: slow down so as to stop at the target.
-            double brake = Math.sqrt(2.0 * p.acceleration * Num.max(0, dist - 0.05));
-            if (brake < want) {
-                want = brake;
-            }
-            double wvx = 0;
-            double wvy = 0;
-            if (dist > 0.05 && want > 0) {
-                wvx = dx / dist * want;
-                wvy = dy / dist * want;
-            }
-            // Running other than forward is slower: backwards at 55 % of full speed.
-            double ch = p.cosHeading();
-            double sh = p.sinHeading();
-            double wSpeed = Math.sqrt(wvx * wvx + wvy * wvy);
-            if (wSpeed > 1e-9) {
-                double c = (wvx * ch + wvy * sh) / wSpeed;
-                double limit = max * (0.55 + 0.45 * Num.max(0.0, c));
-                if (wSpeed > limit) {
-                    wvx *= limit / wSpeed;
-                    wvy *= limit / wSpeed;
-                }
-            }
-            double ddx = wvx - p.vx;
-            double ddy = wvy - p.vy;
-            double dv = Math.sqrt(ddx * ddx + ddy * ddy);
-            double maxDv = p.acceleration * 1.5 * dt;
-            if (dv > maxDv) {
-                ddx *= maxDv / dv;
-                ddy *= maxDv / dv;
-            }
-            p.vx += ddx;
-            p.vy += ddy;
-            double maxTurn = p.turnRate * dt;
-            double turn;
-            if (p.facePoint) {
-                turn = turnToward(p.faceX - p.x, p.faceY - p.y, ch, sh, maxTurn, p.cosTurnPerStep);
-            } else if (p.faceFixed) {
-                turn = Angles.diff(p.faceHeading, p.heading);
-            } else if (wSpeed > 0.3) {
-                turn = turnToward(wvx, wvy, ch, sh, maxTurn, p.cosTurnPerStep);
-            } else {
-                turn = 0;
-            }
-            if (turn > maxTurn) {
-                turn = maxTurn;
-            } else if (turn < -maxTurn) {
-                turn = -maxTurn;
-            }
-            p.heading = Angles.wrap(p.heading + turn);
-        }
-        p.x += p.vx * dt;
-        p.y += p.vy * dt;
-        // Players may step a little over the lines, never far: the field is closed.
-        double mx = Pitch.HALF_LENGTH + 1.0;
-        double my = Pitch.HALF_WIDTH + 1.0;
-        if (p.x > mx) { p.x = mx; p.vx = Num.min(0, p.vx); }
-        if (p.x < -mx) { p.x = -mx; p.vx = Num.max(0, p.vx); }
-        if (p.y > my) { p.y = my; p.vy = Num.min(0, p.vy); }
-        if (p.y < -my) { p.y = -my; p.vy = Num.max(0, p.vy); }
-    }
-
-    /**
-     * The signed angle from the heading (cos ch, sin sh) to the direction (dx, dy), or just its
-     * sign times {@code maxTurn} when it is larger than this step's turn can take (the caller
-     * clamps to that anyway). Within about 11 degrees the sine stands in for the angle (0.7 % off
-     * at most). Both spare the arc tangent on almost every step.
-     */
-    private static double turnToward(double dx, double dy, double ch, double sh, double maxTurn, double cosMaxTurn) {
-        double along = dx * ch + dy * sh;
-        double across = ch * dy - sh * dx;
-        double len = Math.sqrt(dx * dx + dy * dy);
-        if (len < 1e-9) {
-            return 0;
-        }
-        if (along > 0 && Math.abs(across) < 0.2 * len) {
-            return across / len;
-        }
-        // Beyond maxTurn (< pi/2 at any turning rate here) whenever the direction is not within
-        // maxTurn of the heading: along < len cos(maxTurn) on that side.
-        if (maxTurn < Math.PI / 2 && along < len * cosMaxTurn) {
-            return across >= 0 ? maxTurn : -maxTurn;
-        }
-        return Math.atan2(across, along);
-    }
-
-    /** Pushes overlapping bodies apart, the stronger player yielding less. */
-    private void separatePlayers() {
-        final double minD = 2 * Player.BODY_RADIUS;
-        final double minD2 = minD * minD;
-        for (int i = 0; i < PLAYERS; i++) {
-            Player a = players[i];
-            for (int j = i + 1; j < PLAYERS; j++) {
-                Player b = players[j];
-                double dx = b.x - a.x;
-                double dy = b.y - a.y;
-                double d2 = dx * dx + dy * dy;
-                if (d2 >= minD2) {
-                    continue;
-                }
-                double d = Math.sqrt(d2);
-                double nx;
-                double ny;
-                if (d < 1e-9) {
-                    // Exactly on top of each other: separate along the line between indices.
-                    nx = 1;
-                    ny = 0;
-                } else {
-                    nx = dx / d;
-                    ny = dy / d;
-                }
-                double overlap = minD - d;
-                double sa = 1.0 + a.skills.fraction(Skill.STRENGTH);
-                double sb = 1.0 + b.skills.fraction(Skill.STRENGTH);
-                double wa = sb / (sa + sb);
-                a.x -= nx * overlap * wa;
-                a.y -= ny * overlap * wa;
-                b.x += nx * overlap * (1 - wa);
-                b.y += ny * overlap * (1 - wa);
-                // Remove the closing part of their relative velocity.
-                double rv = (b.vx - a.vx) * nx + (b.vy - a.vy) * ny;
-                if (rv < 0) {
-                    a.vx += nx * rv * wa;
-                    a.vy += ny * rv * wa;
-                    b.vx -= nx * rv * (1 - wa);
-                    b.vy -= ny * rv * (1 - wa);
-                }
-            }
         }
     }
 

@@ -1,9 +1,9 @@
 package qsoccer.perception;
 
-import qsoccer.geom.Num;
 import static qsoccer.perception.Inputs.*;
 
 import qsoccer.geom.Angles;
+import qsoccer.geom.Num;
 import qsoccer.geom.Planar;
 import qsoccer.match.Match;
 import qsoccer.match.Player;

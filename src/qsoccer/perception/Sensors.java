@@ -1,10 +1,10 @@
 package qsoccer.perception;
 
-import qsoccer.geom.Num;
 import java.util.SplittableRandom;
 
 import qsoccer.geom.Angles;
 import qsoccer.geom.Gaussian;
+import qsoccer.geom.Num;
 import qsoccer.match.Match;
 import qsoccer.match.Player;
 import qsoccer.physics.Ball;

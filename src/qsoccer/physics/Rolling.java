@@ -2,6 +2,7 @@ package qsoccer.physics;
 
 import qsoccer.geom.Num;
 
+
 /**
  * Exact straight-line rolling under dv/dt = -(a + k v^2): constant friction deceleration a plus
  * quadratic drag k. Closed forms rather than integration, so a rolling ball stops exactly where

@@ -1,6 +1,5 @@
 package qsoccer.physics;
 
-import qsoccer.geom.Num;
 import static qsoccer.physics.Flight.SPIN;
 import static qsoccer.physics.Flight.VX;
 import static qsoccer.physics.Flight.VY;
@@ -8,6 +7,8 @@ import static qsoccer.physics.Flight.VZ;
 import static qsoccer.physics.Flight.X;
 import static qsoccer.physics.Flight.Y;
 import static qsoccer.physics.Flight.Z;
+
+import qsoccer.geom.Num;
 
 /**
  * Every surface of the closed field, written as a contact function of the ball's centre that is
