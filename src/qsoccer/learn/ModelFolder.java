@@ -43,7 +43,7 @@ public final class ModelFolder {
      * which {@link #recover} (called by {@link #load}) moves into place.
      */
     public static void save(LearningTeam team, Path dir) {
-        Path abs = dir.toAbsolutePath();
+        Path abs = dir.toAbsolutePath().normalize();
         Path saving = sibling(abs, "saving");
         Path old = sibling(abs, "old");
         try {
@@ -70,7 +70,7 @@ public final class ModelFolder {
      * {@code .<name>.saving} sibling holds a complete model (a manifest), moves it into place.
      */
     public static void recover(Path dir) {
-        Path abs = dir.toAbsolutePath();
+        Path abs = dir.toAbsolutePath().normalize();
         Path saving = sibling(abs, "saving");
         if (Files.exists(abs) || !Files.isRegularFile(saving.resolve(MANIFEST))) {
             return;

@@ -1,6 +1,7 @@
 package qsoccer.cli;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
 import java.io.IOException;
@@ -58,6 +59,17 @@ class LearningCommandsTest {
         CliRunner r = CliRunner.run("evaluate", "--policy", "random", "--matches", "2", "--minutes", "0.5");
         assertEquals(0, r.code, r.err);
         assertTrue(r.out.startsWith("wins "), r.out);
+    }
+
+    @Test
+    void trainKnowsTheFolderItRunsIn() {
+        // Checked on paths alone: a real `train --model .` would run inside the project folder.
+        Path here = tmp.resolve("a").resolve("b");
+        assertTrue(TrainCommand.holdsFolder(here, here));
+        assertTrue(TrainCommand.holdsFolder(tmp.resolve("a"), here));
+        assertTrue(TrainCommand.holdsFolder(here.resolve(".."), here.resolve("c/..")));
+        assertFalse(TrainCommand.holdsFolder(tmp.resolve("a/bb"), here));
+        assertFalse(TrainCommand.holdsFolder(here.resolve("m"), here));
     }
 
     @Test
