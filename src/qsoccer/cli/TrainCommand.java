@@ -73,14 +73,9 @@ final class TrainCommand implements Command {
         }
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
-        if (holdsFolder(dir, Path.of(""))) {
-            // Saving swaps in a new folder by renaming, which would pull the shell's folder away.
-            throw new BadInputException("--model: " + dir + " is the folder you are in (or holds it);"
-                    + " run train from elsewhere, e.g. its parent folder");
-        }
         ModelFolder.recover(dir);
         if (Files.isDirectory(dir) && !Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST)) && !isEmpty(dir)) {
-            // Saving replaces the folder: refuse to swallow a folder of other files.
+            // A model does not belong among other files: refuse, as experiment --out does.
             throw new BadInputException("--model: " + dir + " is not empty and holds no model");
         }
         LearningTeam team;
@@ -130,10 +125,5 @@ final class TrainCommand implements Command {
         } catch (IOException e) {
             throw new BadInputException("--model: cannot read " + dir + ": " + AtomicFiles.describe(e));
         }
-    }
-
-    /** Whether {@code dir} is {@code folder} or one of the folders above it. */
-    static boolean holdsFolder(Path dir, Path folder) {
-        return folder.toAbsolutePath().normalize().startsWith(dir.toAbsolutePath().normalize());
     }
 }

@@ -4,7 +4,6 @@ import java.io.IOException;
 import java.io.Reader;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
-import java.nio.file.LinkOption;
 import java.nio.file.Path;
 import java.nio.file.StandardCopyOption;
 import java.util.ArrayList;
@@ -24,9 +23,9 @@ import qsoccer.perception.Inputs;
 /**
  * A trained team on disk (SPEC Files, Model): {@code manifest.properties}, one
  * {@code experience-<number>.csv} per learner and, with the network switch, one
- * {@code network-<number>.txt}. A save writes the whole model into a hidden sibling folder and
- * then swaps it in by renaming, so an interrupted save leaves the old model or the new one, never
- * old and new files side by side (see {@link #save}).
+ * {@code network-<number>.txt}. A save replaces the model as a whole through a journal inside the
+ * folder, so an interrupted save leaves the old model or the new one, never old and new files
+ * side by side (see {@link #save}); other files in the folder are left alone.
  */
 public final class ModelFolder {
     /** The manifest's format version this qsoccer writes and reads. */
@@ -35,83 +34,111 @@ public final class ModelFolder {
 
     private ModelFolder() {}
 
+    /** The journal of a save under way: written once all new files are in place, its commit point. */
+    static final String JOURNAL = ".save-journal";
+    private static final String NEW = ".new";
+
     /**
-     * Writes the team into {@code dir}, replacing the model there (created if needed). The files
-     * go into the hidden sibling {@code .<name>.saving}; then an existing {@code dir} is renamed
-     * to {@code .<name>.old}, the new folder renamed to {@code dir}, and the old one deleted. A
-     * run stopped between the two renames leaves a complete model in {@code .<name>.saving},
-     * which {@link #recover} (called by {@link #load}) moves into place.
+     * Writes the team into {@code dir}, replacing the model there (created if needed). Each new
+     * file is first written beside its final name as {@code .<name>.new}; then the journal
+     * {@code .save-journal} lists the files to move into place and the old model files to delete
+     * (a network file the new model lacks); then the moves and deletions run and the journal
+     * goes. Stopped before the journal exists, the old model is intact (the next save clears the
+     * leftover {@code .new} files); stopped after, {@link #recover} (run by every load) finishes
+     * the moves. One save at a time per folder.
      */
     public static void save(LearningTeam team, Path dir) {
-        Path abs = dir.toAbsolutePath().normalize();
-        Path saving = sibling(abs, "saving");
-        Path old = sibling(abs, "old");
         try {
-            deleteTree(saving);
-            Files.createDirectories(saving);
+            Files.createDirectories(dir);
         } catch (IOException e) {
-            throw new BadInputException("cannot create model folder " + saving + ": " + AtomicFiles.describe(e));
+            throw new BadInputException("cannot create model folder " + dir + ": " + AtomicFiles.describe(e));
         }
-        writeInto(team, saving);
-        try {
-            if (Files.exists(abs)) {
-                deleteTree(old);
-                Files.move(abs, old, StandardCopyOption.ATOMIC_MOVE);
+        recover(dir);
+        List<String> put = writeInto(team, dir);
+        List<String> delete = new ArrayList<>();
+        try (Stream<Path> entries = Files.list(dir)) {
+            for (Path e : (Iterable<Path>) entries::iterator) {
+                String name = e.getFileName().toString();
+                if (isModelFile(name) && !put.contains(name)) {
+                    delete.add(name);
+                }
             }
-            Files.move(saving, abs, StandardCopyOption.ATOMIC_MOVE);
-            deleteTree(old);
         } catch (IOException e) {
-            throw new BadInputException("cannot save model folder " + dir + ": " + AtomicFiles.describe(e));
+            throw new BadInputException("cannot read model folder " + dir + ": " + AtomicFiles.describe(e));
         }
+        StringBuilder journal = new StringBuilder();
+        for (String name : put) {
+            journal.append("put ").append(name).append('\n');
+        }
+        for (String name : delete) {
+            journal.append("delete ").append(name).append('\n');
+        }
+        AtomicFiles.writeText(dir.resolve(JOURNAL), w -> w.append(journal));
+        recover(dir);
+    }
+
+    /** Whether a file name is one of a model's own (the manifest, an experience or network file). */
+    static boolean isModelFile(String name) {
+        return name.equals(MANIFEST) || name.matches("experience-\\d+\\.csv") || name.matches("network-\\d+\\.txt");
     }
 
     /**
-     * Finishes a save that stopped between its two renames: when {@code dir} is missing and its
-     * {@code .<name>.saving} sibling holds a complete model (a manifest), moves it into place.
+     * Finishes a save whose journal was written: moves each new file into place (one already
+     * moved is skipped, so a second run, or another process's, does no harm), deletes the old
+     * files the journal names, then the journal. Without a journal there is nothing to finish.
      */
     public static void recover(Path dir) {
-        Path abs = dir.toAbsolutePath().normalize();
-        Path saving = sibling(abs, "saving");
-        if (Files.exists(abs) || !Files.isRegularFile(saving.resolve(MANIFEST))) {
+        Path journal = dir.resolve(JOURNAL);
+        if (!Files.isRegularFile(journal)) {
             return;
         }
         try {
-            Files.move(saving, abs, StandardCopyOption.ATOMIC_MOVE);
-            deleteTree(sibling(abs, "old"));
-        } catch (IOException e) {
-            throw new BadInputException("cannot finish the interrupted save of model folder " + dir + ": "
-                    + AtomicFiles.describe(e));
-        }
-    }
-
-    private static Path sibling(Path abs, String what) {
-        Path parent = abs.getParent();
-        String name = "." + abs.getFileName() + "." + what;
-        return parent == null ? Path.of(name) : parent.resolve(name);
-    }
-
-    private static void deleteTree(Path p) throws IOException {
-        if (!Files.exists(p, LinkOption.NOFOLLOW_LINKS)) {
-            return;
-        }
-        if (Files.isDirectory(p, LinkOption.NOFOLLOW_LINKS)) {
-            try (Stream<Path> children = Files.list(p)) {
-                for (Path c : (Iterable<Path>) children::iterator) {
-                    deleteTree(c);
+            for (String line : Files.readAllLines(journal, StandardCharsets.UTF_8)) {
+                if (line.startsWith("put ")) {
+                    String name = line.substring(4);
+                    Path from = dir.resolve("." + name + NEW);
+                    if (Files.exists(from)) {
+                        Files.move(from, dir.resolve(name), StandardCopyOption.ATOMIC_MOVE,
+                                StandardCopyOption.REPLACE_EXISTING);
+                    }
+                } else if (line.startsWith("delete ")) {
+                    Files.deleteIfExists(dir.resolve(line.substring(7)));
                 }
             }
+            Files.deleteIfExists(journal);
+        } catch (IOException e) {
+            throw new BadInputException("cannot finish the save recorded in " + journal + ": " + AtomicFiles.describe(e));
         }
-        Files.delete(p);
     }
 
-    private static void writeInto(LearningTeam team, Path dir) {
+    /** Removes the {@code .new} files of a save that stopped before its journal. */
+    private static void clearUnfinished(Path dir) {
+        try (Stream<Path> entries = Files.list(dir)) {
+            for (Path e : (Iterable<Path>) entries::iterator) {
+                String name = e.getFileName().toString();
+                if (name.startsWith(".") && name.endsWith(NEW) && isModelFile(name.substring(1, name.length() - NEW.length()))) {
+                    Files.deleteIfExists(e);
+                }
+            }
+        } catch (IOException e) {
+            throw new BadInputException("cannot clear model folder " + dir + ": " + AtomicFiles.describe(e));
+        }
+    }
+
+    /** Writes every file of the model as {@code .<name>.new} in dir; returns the final names. */
+    private static List<String> writeInto(LearningTeam team, Path dir) {
+        clearUnfinished(dir);
+        List<String> names = new ArrayList<>();
         List<String> numbers = new ArrayList<>();
         for (Learner l : team.learners()) {
             numbers.add(Integer.toString(l.number));
-            ExperienceFile.write(l.table, dir.resolve(ExperienceFile.fileName(l.number)));
-            Path net = dir.resolve(networkFile(l.number));
+            String exp = ExperienceFile.fileName(l.number);
+            ExperienceFile.write(l.table, dir.resolve("." + exp + NEW));
+            names.add(exp);
             if (team.variant().network() && l.network != null) {
-                NetworkFile.write(l.network, net);
+                String net = networkFile(l.number);
+                NetworkFile.write(l.network, dir.resolve("." + net + NEW));
+                names.add(net);
             }
         }
         Variant v = team.variant();
@@ -129,7 +156,9 @@ public final class ModelFolder {
         m.append("knowledge=").append(team.knowledge()).append('\n');
         m.append("training_set=").append(team.trainingSetSize()).append('\n');
         m.append("players=").append(String.join(",", numbers)).append('\n');
-        AtomicFiles.writeText(dir.resolve(MANIFEST), w -> w.append(m));
+        AtomicFiles.writeText(dir.resolve("." + MANIFEST + NEW), w -> w.append(m));
+        names.add(MANIFEST);
+        return names;
     }
 
     static String networkFile(int number) {

@@ -62,17 +62,6 @@ class LearningCommandsTest {
     }
 
     @Test
-    void trainKnowsTheFolderItRunsIn() {
-        // Checked on paths alone: a real `train --model .` would run inside the project folder.
-        Path here = tmp.resolve("a").resolve("b");
-        assertTrue(TrainCommand.holdsFolder(here, here));
-        assertTrue(TrainCommand.holdsFolder(tmp.resolve("a"), here));
-        assertTrue(TrainCommand.holdsFolder(here.resolve(".."), here.resolve("c/..")));
-        assertFalse(TrainCommand.holdsFolder(tmp.resolve("a/bb"), here));
-        assertFalse(TrainCommand.holdsFolder(here.resolve("m"), here));
-    }
-
-    @Test
     void trainRefusesAFolderOfOtherFiles() throws IOException {
         Path sheets = Files.createDirectories(tmp.resolve("sheets"));
         Files.writeString(sheets.resolve("home.csv"), "keep me\n");

@@ -16,7 +16,7 @@ import org.junit.jupiter.api.io.TempDir;
 import qsoccer.io.BadInputException;
 import qsoccer.match.TeamSheet;
 
-/** Saving replaces a model as a whole; loading refuses a manifest that contradicts itself. */
+/** Saving replaces a model as a whole, through a journal; loading refuses a manifest that contradicts itself. */
 class ModelFolderTest {
     @TempDir
     Path tmp;
@@ -28,31 +28,79 @@ class ModelFolderTest {
         return t;
     }
 
-    @Test
-    void aSaveReplacesTheWholeFolderAndLeavesNoHelperFolders() throws IOException {
-        Path dir = tmp.resolve("m");
-        ModelFolder.save(team(Variant.PROPOSED, 1), dir);
-        assertTrue(Files.exists(dir.resolve("network-2.txt")));
-        ModelFolder.save(team(Variant.DECOMPOSITION, 2), dir);
-        // The table-only model has no network files: none of the old ones is left beside it.
-        assertFalse(Files.exists(dir.resolve("network-2.txt")));
-        assertEquals(Variant.DECOMPOSITION, ModelFolder.load(dir, TeamSheet.defaultHome()).variant());
-        try (var entries = Files.list(tmp)) {
-            assertEquals(1, entries.count(), "only the model folder itself");
+    private static void assertNoSaveLeftovers(Path dir) throws IOException {
+        try (var entries = Files.list(dir)) {
+            entries.forEach(e -> {
+                String n = e.getFileName().toString();
+                assertFalse(n.endsWith(".new") || n.equals(ModelFolder.JOURNAL), "left over: " + n);
+            });
         }
     }
 
     @Test
-    void aSaveStoppedBetweenItsRenamesIsFinishedOnLoad() throws IOException {
+    void aSaveReplacesTheModelAndLeavesOtherFilesAlone() throws IOException {
         Path dir = tmp.resolve("m");
-        LearningTeam t = team(Variant.PROPOSED, 3);
-        ModelFolder.save(t, dir);
-        // As if the run stopped after moving the old model aside and before moving the new one in.
-        Files.move(dir, tmp.resolve(".m.saving"));
+        ModelFolder.save(team(Variant.PROPOSED, 1), dir);
+        assertTrue(Files.exists(dir.resolve("network-2.txt")));
+        Files.writeString(dir.resolve("notes.txt"), "mine\n");
+        ModelFolder.save(team(Variant.DECOMPOSITION, 2), dir);
+        // The table-only model has no network files: none of the old ones is left beside it.
+        assertFalse(Files.exists(dir.resolve("network-2.txt")));
+        assertEquals(Variant.DECOMPOSITION, ModelFolder.load(dir, TeamSheet.defaultHome()).variant());
+        assertEquals("mine\n", Files.readString(dir.resolve("notes.txt")));
+        assertNoSaveLeftovers(dir);
+    }
+
+    @Test
+    void aSaveStoppedAfterItsJournalIsFinishedByTheNextLoad() throws IOException {
+        Path dir = tmp.resolve("m");
+        LearningTeam a = team(Variant.PROPOSED, 3);
+        LearningTeam b = team(Variant.PROPOSED, 5);
+        ModelFolder.save(a, dir);
+        // Model b written elsewhere, then set beside a's files as a save does, with its journal:
+        // as if the run stopped right after writing the journal.
+        Path other = tmp.resolve("other");
+        ModelFolder.save(b, other);
+        StringBuilder journal = new StringBuilder();
+        try (var entries = Files.list(other)) {
+            for (Path e : (Iterable<Path>) entries::iterator) {
+                String n = e.getFileName().toString();
+                Files.copy(e, dir.resolve("." + n + ".new"));
+                if (!n.equals(ModelFolder.MANIFEST)) {
+                    journal.append("put ").append(n).append('\n');
+                }
+            }
+        }
+        journal.append("put ").append(ModelFolder.MANIFEST).append('\n');
+        // Half the moves done already.
+        Files.move(dir.resolve(".experience-2.csv.new"), dir.resolve("experience-2.csv"),
+                java.nio.file.StandardCopyOption.REPLACE_EXISTING);
+        Files.writeString(dir.resolve(ModelFolder.JOURNAL), journal);
         LearningTeam back = ModelFolder.load(dir, TeamSheet.defaultHome());
-        assertEquals(t.knowledge(), back.knowledge());
-        assertTrue(Files.isDirectory(dir));
-        assertFalse(Files.exists(tmp.resolve(".m.saving")));
+        assertEquals(b.knowledge(), back.knowledge());
+        assertNoSaveLeftovers(dir);
+    }
+
+    @Test
+    void aSaveStoppedBeforeItsJournalLeavesTheOldModel() throws IOException {
+        Path dir = tmp.resolve("m");
+        LearningTeam a = team(Variant.PROPOSED, 6);
+        ModelFolder.save(a, dir);
+        Files.writeString(dir.resolve(".experience-2.csv.new"), "half a file");
+        assertEquals(a.knowledge(), ModelFolder.load(dir, TeamSheet.defaultHome()).knowledge());
+        ModelFolder.save(a, dir);
+        assertNoSaveLeftovers(dir);
+    }
+
+    @Test
+    void aModelFolderGivenAsALinkStaysALink() throws IOException {
+        Path real = Files.createDirectories(tmp.resolve("real"));
+        Path link = Files.createSymbolicLink(tmp.resolve("link"), real);
+        LearningTeam a = team(Variant.PROPOSED, 7);
+        ModelFolder.save(a, link);
+        ModelFolder.save(a, link);
+        assertTrue(Files.isSymbolicLink(link));
+        assertEquals(a.knowledge(), ModelFolder.load(real, TeamSheet.defaultHome()).knowledge());
     }
 
     private Path savedWith(String from, String to) throws IOException {
