@@ -41,7 +41,9 @@ class FastPathsTest {
             double by = r.nextDouble(-30, 30);
             double vx = i % 5 == 0 ? 0 : r.nextDouble(-8, 8);
             double vy = i % 5 == 0 ? 0 : r.nextDouble(-8, 8);
-            assertEquals(generalInterceptTime(p, bx, by, vx, vy), Moves.interceptTime(p, bx, by, vx, vy, 0.0), "case " + i);
+            double general = generalInterceptTime(p, bx, by, vx, vy);
+            assertEquals(general, Moves.interceptTime(p, bx, by, vx, vy, 0.0), "case " + i);
+            assertEquals(general, Moves.interceptTime(p, bx, by, vx, vy, -0.0), "case " + i + ", offset -0.0");
         }
     }
 

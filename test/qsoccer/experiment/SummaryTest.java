@@ -36,7 +36,7 @@ class SummaryTest {
     @Test
     void aMarginWithinTheSpreadOverSeedsIsCalledSo() {
         // proposed concedes 1 goal per match fewer than decomposition on every seed (clear), and
-        // against transfer it is ahead on one seed and behind on the other two (not clear).
+        // against transfer it is ahead on seeds 1 and 4 and behind on seeds 2 and 3 (not clear).
         List<ResultRow> rs = rows(new int[] {10, 20, 30, 40}, new int[] {20, 30, 40, 50}, new int[] {30, 10, 20, 50});
         String s = Summary.margins(rs);
         assertTrue(s.startsWith("One margin is clear over the seeds, the other within their spread"), s);
