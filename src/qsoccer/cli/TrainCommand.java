@@ -1,15 +1,13 @@
 package qsoccer.cli;
 
-import java.io.IOException;
 import java.io.PrintStream;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Set;
-import java.util.stream.Stream;
 
-import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
+import qsoccer.io.Folders;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.ModelFolder;
 import qsoccer.learn.TrainingRun;
@@ -74,7 +72,8 @@ final class TrainCommand implements Command {
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         ModelFolder.recover(dir);
-        if (Files.isDirectory(dir) && !Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST)) && !isEmpty(dir)) {
+        if (Files.isDirectory(dir) && !Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST))
+                && Folders.holdsAnything(dir, "--model")) {
             // A model does not belong among other files: refuse, as experiment --out does.
             throw new BadInputException("--model: " + dir + " is not empty and holds no model");
         }
@@ -117,13 +116,5 @@ final class TrainCommand implements Command {
                 team.filterNanos() / 1e9, team.networkNanos() / 1e9);
         out.println("model written to " + dir);
         return 0;
-    }
-
-    private static boolean isEmpty(Path dir) {
-        try (Stream<Path> entries = Files.list(dir)) {
-            return entries.findAny().isEmpty();
-        } catch (IOException e) {
-            throw new BadInputException("--model: cannot read " + dir + ": " + AtomicFiles.describe(e));
-        }
     }
 }

@@ -12,6 +12,7 @@ import java.util.concurrent.atomic.AtomicLong;
 
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
+import qsoccer.io.Folders;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.ModelFolder;
 import qsoccer.learn.TrainingRun;
@@ -111,12 +112,8 @@ public final class ExperimentRunner {
                         + "); use another --out, or delete the folder to start again");
             }
         } else {
-            try {
-                if (Files.isDirectory(out) && Files.list(out).findAny().isPresent()) {
-                    throw new BadInputException("--out: " + out + " is not empty and holds no experiment; use another --out");
-                }
-            } catch (IOException e) {
-                throw new BadInputException("--out: cannot read " + out + ": " + AtomicFiles.describe(e));
+            if (Folders.holdsAnything(out, "--out")) {
+                throw new BadInputException("--out: " + out + " is not empty and holds no experiment; use another --out");
             }
             AtomicFiles.writeText(args, w -> w.append(want));
         }

@@ -39,11 +39,6 @@ public final class Player {
     public double vy;
     /** Facing, radians counter-clockwise from +x. */
     public double heading;
-    // cos and sin of the heading, with the heading they belong to: the step, the senses and the
-    // encoder all need them, and a heading often stays as it was from one use to the next.
-    private double trigHeading = Double.NaN;
-    private double cosHeading;
-    private double sinHeading;
 
     // Movement command, written by behaviours.
     public double targetX;
@@ -97,26 +92,14 @@ public final class Player {
         cosTurnPerStep = Math.cos(turnRate * Match.DT);
     }
 
-    /** {@code Math.cos(heading)}, computed once per heading. */
+    /** The unit vector of the heading, x part: {@code Math.cos(heading)}. */
     public double cosHeading() {
-        if (heading != trigHeading) {
-            refreshTrig();
-        }
-        return cosHeading;
+        return Math.cos(heading);
     }
 
-    /** {@code Math.sin(heading)}, computed once per heading. */
+    /** The unit vector of the heading, y part: {@code Math.sin(heading)}. */
     public double sinHeading() {
-        if (heading != trigHeading) {
-            refreshTrig();
-        }
-        return sinHeading;
-    }
-
-    private void refreshTrig() {
-        cosHeading = Math.cos(heading);
-        sinHeading = Math.sin(heading);
-        trigHeading = heading;
+        return Math.sin(heading);
     }
 
     /** Speed over the ground. */

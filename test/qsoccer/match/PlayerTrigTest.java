@@ -6,7 +6,7 @@ import java.util.SplittableRandom;
 
 import org.junit.jupiter.api.Test;
 
-/** A player's kept cosine and sine always belong to his current heading, however it was set. */
+/** A player's cosine and sine are those of his current heading, however it was set. */
 class PlayerTrigTest {
     @Test
     void cosineAndSineFollowEveryWriteOfTheHeading() {

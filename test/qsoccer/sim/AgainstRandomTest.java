@@ -24,21 +24,24 @@ class AgainstRandomTest {
 
     @Test
     void theRuleTeamWinsAtHome() {
-        TeamSheet h = TeamSheet.defaultHome();
-        TeamSheet a = TeamSheet.defaultAway();
-        MatchSeries.Result r = MatchSeries.play(h, i -> Lineups.side("rule", h), a, i -> Lineups.side("random", a),
-                MATCHES, AgainstRandomTest::seed, MINUTES, 2);
-        check(r.wins(), r.losses(), r.matches(), r.line());
+        check(true);
     }
 
     @Test
     void theRuleTeamWinsAway() {
+        check(false);
+    }
+
+    /** Plays the series with the rule team at home or away and checks it from the rule team's side. */
+    private static void check(boolean ruleAtHome) {
         TeamSheet h = TeamSheet.defaultHome();
         TeamSheet a = TeamSheet.defaultAway();
-        MatchSeries.Result r = MatchSeries.play(h, i -> Lineups.side("random", h), a, i -> Lineups.side("rule", a),
+        String home = ruleAtHome ? "rule" : "random";
+        String away = ruleAtHome ? "random" : "rule";
+        MatchSeries.Result r = MatchSeries.play(h, i -> Lineups.side(home, h), a, i -> Lineups.side(away, a),
                 MATCHES, AgainstRandomTest::seed, MINUTES, 2);
-        // The result is the home side's: the rule team's wins are its losses.
-        check(r.losses(), r.wins(), r.matches(), r.line());
+        // The result is the home side's: away, the rule team's wins are its losses.
+        check(ruleAtHome ? r.wins() : r.losses(), ruleAtHome ? r.losses() : r.wins(), r.matches(), r.line());
     }
 
     private static void check(int wins, int losses, int matches, String homeLine) {
