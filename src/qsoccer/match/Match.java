@@ -46,12 +46,6 @@ public final class Match {
     static final double PASS_ROLLING_HEIGHT = 0.3;
     /** A rolling pass slower than this (m/s) is over: the receiver stops running to its path. */
     static final double PASS_DEAD_SPEED = 1.0;
-    /** How fast a keeper can shift across his goal while a shot is in flight, in m/s. */
-    static final double KEEPER_STEP_SPEED = 1.5;
-    /** A loose ball (no shot) within this distance of a goal line and heading into the goal brings the keeper to it. */
-    static final double KEEPER_COVER_RANGE = 30.0;
-    /** ... if it moves faster than this (m/s); a slower ball is anyone's to fetch. */
-    static final double KEEPER_COVER_MIN_SPEED = 0.5;
 
     private final Player[] players = new Player[PLAYERS];
     private final TeamSheet[] sheets = new TeamSheet[2];
@@ -223,9 +217,11 @@ public final class Match {
         }
         double now = time();
         if (shooter >= 0) {
-            keeperReflex(now);
+            Player k = players[keepers[players[shooter].side.opponent().ordinal()]];
+            Goalkeeping.reflex(k, ball, now, now - shotTime);
         } else if (controller < 0) {
-            keeperCoversLooseBall(now);
+            Goalkeeping.coverLooseBall(ball, now, players[keepers[Side.HOME.ordinal()]],
+                    players[keepers[Side.AWAY.ordinal()]]);
         }
         if (passReceiver >= 0) {
             receiverReflex();
@@ -426,66 +422,6 @@ public final class Match {
     }
 
     /**
-     * A goalkeeper's reflex, part of the engine's saves rather than a decision: once he has
-     * reacted to a shot at his goal (0.25 s for the slowest Respond, 0.1 s for the quickest), he
-     * moves across his line toward where the ball will pass it.
-     */
-    private void keeperReflex(double now) {
-        Player k = players[keepers[players[shooter].side.opponent().ordinal()]];
-        if (now < k.downUntil || now - shotTime < keeperReaction(k) || !isKeeperInOwnArea(k)) {
-            return;
-        }
-        double goalX = -k.side.attackSign() * Pitch.HALF_LENGTH;
-        if ((goalX - ball.x) * ball.vx <= 0 || Math.abs(ball.vx) < 1e-6) {
-            return;
-        }
-        double t = (k.x - ball.x) / ball.vx;
-        if (t < 0) {
-            return;
-        }
-        double y = ball.y + ball.vy * t;
-        double limit = Pitch.GOAL_HALF_WIDTH + 0.5;
-        y = Num.max(-limit, Num.min(limit, y));
-        // With the ball in flight there is time for a step or two, not a run: the dive
-        // (his reach) covers the rest.
-        k.runTo(k.x, y, KEEPER_STEP_SPEED);
-    }
-
-    /**
-     * A keeper's reflex for a loose ball that is no shot (a cross or a pass gone astray, a
-     * deflection, a rebound) but will cross his goal line between the posts: he runs to meet its
-     * path, staying in his area where he may use his hands, as any keeper comes for a ball rolling
-     * into his goal. Without it a keeper who had placed himself on the line from the ball to the
-     * goal centre watched such a ball roll past him, out of reach, into the net: random teams
-     * scored most of their goals against the rule team with crosses from midfield.
-     */
-    private void keeperCoversLooseBall(double now) {
-        double vx = ball.vx;
-        if (Math.abs(vx) < 1e-6 || vx * vx + ball.vy * ball.vy < KEEPER_COVER_MIN_SPEED * KEEPER_COVER_MIN_SPEED) {
-            return;
-        }
-        // The goal the ball moves toward, and its keeper: a side's goal lies at -attackSign * HALF_LENGTH.
-        double goalX = Math.signum(vx) * Pitch.HALF_LENGTH;
-        Side defending = Side.HOME.attackSign() == -Math.signum(vx) ? Side.HOME : Side.AWAY;
-        Player k = players[keepers[defending.ordinal()]];
-        if (now < k.downUntil || !isKeeperInOwnArea(k) || Math.abs(goalX - ball.x) > KEEPER_COVER_RANGE) {
-            return;
-        }
-        double y = ball.y + ball.vy * (goalX - ball.x) / vx;
-        if (Math.abs(y) > Pitch.GOAL_HALF_WIDTH + 0.5) {
-            return;
-        }
-        double t = Planar.closestT(k.x, k.y, ball.x, ball.y, goalX, y);
-        double tx = ball.x + t * (goalX - ball.x);
-        double ty = ball.y + t * (y - ball.y);
-        // Within his area (a little inside its edges), where his hands are allowed.
-        double inner = Pitch.HALF_LENGTH - Pitch.PENALTY_DEPTH + 0.5;
-        tx = goalX > 0 ? Num.max(inner, tx) : Num.min(-inner, tx);
-        ty = Num.max(-Pitch.PENALTY_HALF_WIDTH + 0.5, Num.min(Pitch.PENALTY_HALF_WIDTH - 0.5, ty));
-        k.runTo(tx, ty, k.topSpeed);
-    }
-
-    /**
      * The intended receiver of a pass in flight comes to meet it, as any footballer does once
      * the ball is played to him: he runs to the nearest point of its path between where it is and
      * where it will land or stop.
@@ -522,46 +458,15 @@ public final class Match {
 
     /** Whether p is a goalkeeper standing in his own penalty area, where he may use his hands. */
     public boolean isKeeperInOwnArea(Player p) {
-        if (p.role != Role.GK) {
-            return false;
-        }
-        double ox = p.ownX();
-        return ox <= -Pitch.HALF_LENGTH + Pitch.PENALTY_DEPTH && Math.abs(p.y) <= Pitch.PENALTY_HALF_WIDTH;
+        return Goalkeeping.inOwnArea(p);
     }
 
-    /** How far a keeper can reach with a dive: Jumping and Balance stretch it from 1.4 m to 2.4 m. */
-    static double keeperReach(Player p) {
-        return 1.4 + 0.6 * p.skills.fraction(Skill.JUMPING) + 0.4 * p.skills.fraction(Skill.BALANCE);
-    }
-
-    /** A keeper's reaction to a shot: 0.25 s for the slowest Respond, 0.1 s for the quickest. */
-    static double keeperReaction(Player k) {
-        return 0.25 - 0.15 * k.skills.fraction(Skill.RESPOND);
-    }
-
-    /** How fast a keeper's dive stretches his reach once he has reacted to a shot, in m/s. */
-    static final double DIVE_SPEED = 4.0;
-    /** A set keeper's reach before he dives: arms and legs spread where he stands. */
-    static final double SET_REACH = 1.4;
-
-    /**
-     * A keeper's reach with his hands now. Against an opponent's shot he needs his reaction time
-     * before he can dive, and the dive takes time to stretch out: until then only a ball that
-     * comes within his spread arms and legs is his. So a shot from close range, which arrives in
-     * a few tenths of a second, beats a reach that a shot from 20 m does not. Before, his full
-     * dive was there at once: central shots from 5-10 m with the nearest opponent 6 m away,
-     * against the random team, scored 20 % (real chances like them about half; two of 16 from
-     * under 5 m went in) and keepers saved 82 % of the shots on target in rule-against-rule
-     * matches (real keepers about 70 %); now 53 % (7 of 12 from under 5 m) and 79 %. A set
-     * keeper against an unopposed shot from 11 m or farther has the time to dive either way.
-     */
+    // Against an opponent's shot the keeper's reach depends on the time since it was struck.
     private double keeperHandsReach(Player k, double now) {
-        double full = keeperReach(k);
         if (shooter < 0 || players[shooter].side == k.side) {
-            return full;
+            return Goalkeeping.reach(k);
         }
-        double diving = now - shotTime - keeperReaction(k);
-        return Num.min(full, SET_REACH + DIVE_SPEED * Num.max(0.0, diving));
+        return Goalkeeping.handsReach(k, now - shotTime);
     }
 
     private void keeperMeetsShot(Player k) {
