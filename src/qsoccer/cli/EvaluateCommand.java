@@ -1,7 +1,6 @@
 package qsoccer.cli;
 
 import java.io.PrintStream;
-import java.nio.file.Path;
 import java.util.Set;
 
 import qsoccer.io.BadInputException;
@@ -54,13 +53,13 @@ final class EvaluateCommand implements Command {
         }
         int matches = (int) o.integer("matches", 50, 1, 1_000_000);
         long seed = o.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
-        double minutes = o.positive("minutes", 10, 1000);
+        double minutes = o.minutes(10);
         int threads = (int) o.integer("threads", Runtime.getRuntime().availableProcessors(), 1, 1024);
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         MatchSeries.Lineup team;
         if (o.has("model")) {
-            LearningTeam t = ModelFolder.load(Path.of(o.string("model", "")), home);
+            LearningTeam t = ModelFolder.load(o.folder("model", ""), home);
             team = i -> t.policies(0, false);
         } else {
             String word = o.string("policy", "");

@@ -78,10 +78,10 @@ final class ExperimentCommand implements Command {
                 (int) o.integer("blocks", base.blocks(), 1, 10_000),
                 (int) o.integer("train-per-block", base.trainPerBlock(), 1, 100_000),
                 (int) o.integer("eval-matches", base.evalMatches(), 1, 100_000),
-                o.positive("minutes", base.minutes(), 1000),
+                o.minutes(base.minutes()),
                 o.integer("seed", base.seed(), Long.MIN_VALUE, Long.MAX_VALUE));
         int threads = (int) o.integer("threads", Runtime.getRuntime().availableProcessors(), 1, 1024);
-        Path dir = Path.of(o.string("out", "results"));
+        Path dir = o.folder("out", "results");
         Progress progress = new Progress(err, o.flag("quiet"));
         ExperimentRunner runner = new ExperimentRunner(c, dir, threads, progress::show);
         List<ResultRow> rows = runner.run();
@@ -104,7 +104,7 @@ final class ExperimentCommand implements Command {
             return Variant.all();
         }
         Set<Variant> vs = new LinkedHashSet<>();
-        for (String w : list.split(",")) {
+        for (String w : list.split(",", -1)) {
             if (w.isBlank()) {
                 throw new BadInputException("--variants: empty name in \"" + list + "\"");
             }

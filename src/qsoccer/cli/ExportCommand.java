@@ -41,6 +41,9 @@ final class ExportCommand implements Command {
         if (csv == null) {
             throw new BadInputException("--csv F.csv is required");
         }
+        if (!o.positional().isEmpty()) {
+            Options.notSameFile("csv", csv, "the replay being read", Path.of(o.positional().get(0)));
+        }
         Replay r = ReplayFiles.positional(o, name());
         CsvExport.write(r, csv);
         return 0;

@@ -58,9 +58,10 @@ final class MatchCommand implements Command {
                 Set.of("quiet"));
         o.noPositional();
         long seed = o.integer("seed", DEFAULT_SEED, Long.MIN_VALUE, Long.MAX_VALUE);
-        double minutes = o.positive("minutes", DEFAULT_MINUTES, 1000);
+        double minutes = o.minutes(DEFAULT_MINUTES);
         Path trace = o.outputFile("trace");
         Path replay = o.outputFile("replay");
+        Options.notSameFile("replay", replay, "the --trace file", trace);
         TeamSheet home = Teams.sheet(o, "home-sheet", true);
         TeamSheet away = Teams.sheet(o, "away-sheet", false);
         Policy[] policies = new Policy[Match.PLAYERS];

@@ -45,11 +45,16 @@ final class Options {
                     if (inline != null) {
                         throw new BadInputException("--" + name + " takes no value");
                     }
+                    if (o.values.containsKey(name)) {
+                        throw new BadInputException("--" + name + " is given twice");
+                    }
                     o.values.put(name, "true");
                 } else if (valued.contains(name)) {
                     String v = inline;
                     if (v == null) {
-                        if (i + 1 >= args.length) {
+                        // A next word that is an option means this one's value was left out
+                        // (no file, folder or number of ours starts with two dashes).
+                        if (i + 1 >= args.length || args[i + 1].startsWith("--")) {
                             throw new BadInputException("--" + name + " needs a value");
                         }
                         v = args[++i];
@@ -121,6 +126,28 @@ final class Options {
         return d;
     }
 
+    /** A folder path (it need not exist yet); an empty one is refused rather than taken for the current folder. */
+    Path folder(String name, String dflt) {
+        String v = values.getOrDefault(name, dflt);
+        if (v.isBlank()) {
+            throw new BadInputException("--" + name + ": empty folder name");
+        }
+        return Path.of(v);
+    }
+
+    /**
+     * Simulated minutes, in (0, 1000], and at least one time step of the match: a shorter match
+     * would end before anyone moved.
+     */
+    double minutes(double dflt) {
+        double m = positive("minutes", dflt, 1000);
+        if (m * 60 < qsoccer.match.Match.DT) {
+            throw new BadInputException("--minutes: must be at least one time step of the match ("
+                    + qsoccer.match.Match.DT + " s), got " + values.get("minutes"));
+        }
+        return m;
+    }
+
     /** An output file path whose folder exists or can be made, and which is not a folder itself. */
     Path outputFile(String name) {
         String v = values.get(name);
@@ -135,6 +162,27 @@ final class Options {
             throw new BadInputException("--" + name + ": " + v + " is a folder, expected a file");
         }
         return p;
+    }
+
+    /**
+     * Refuses an output file that is also another file of the command ({@code otherName} says
+     * which), since writing it would destroy the other.
+     */
+    static void notSameFile(String option, Path out, String otherName, Path other) {
+        if (out == null || other == null) {
+            return;
+        }
+        boolean same = out.toAbsolutePath().normalize().equals(other.toAbsolutePath().normalize());
+        if (!same && Files.exists(out) && Files.exists(other)) {
+            try {
+                same = Files.isSameFile(out, other);
+            } catch (java.io.IOException e) {
+                // Not comparable here: the writer reports any real problem.
+            }
+        }
+        if (same) {
+            throw new BadInputException("--" + option + ": " + out + " is also " + otherName);
+        }
     }
 
     /** Refuses positional words where a command takes none. */

@@ -32,8 +32,8 @@ final class Teams {
             fillWord(all, first, sheet, word);
             return;
         }
-        Path dir = Path.of(word);
-        if (!Files.isDirectory(dir)) {
+        Path dir = word.isBlank() ? null : Path.of(word);
+        if (dir == null || !Files.isDirectory(dir)) {
             throw new BadInputException("--" + option + ": expected rule, random or a model folder, got \"" + word + "\"");
         }
         LearningTeam team = ModelFolder.load(dir, sheet);

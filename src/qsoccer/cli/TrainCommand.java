@@ -64,8 +64,8 @@ final class TrainCommand implements Command {
         }
         int matches = (int) o.integer("matches", 30, 1, 1_000_000);
         long seed = o.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
-        double minutes = o.positive("minutes", 10, 1000);
-        Path dir = Path.of(o.string("model", ""));
+        double minutes = o.minutes(10);
+        Path dir = o.folder("model", "");
         if (Files.exists(dir) && !Files.isDirectory(dir)) {
             throw new BadInputException("--model: " + dir + " is a file, expected a folder");
         }
@@ -106,10 +106,15 @@ final class TrainCommand implements Command {
         }
         progress.done();
         ModelFolder.save(team, dir);
-        out.printf(Locale.ROOT, "trained %s for %d matches (%d in all): goals %d-%d, knowledge %d, training set %d%n",
-                variant.name(), matches, team.matchesTrained(), gf, ga, team.knowledge(), team.trainingSetSize());
+        out.printf(Locale.ROOT, "trained %s for %d %s (%d in all): goals %d-%d, knowledge %d, training set %d%n",
+                variant.name(), matches, matches == 1 ? "match" : "matches", team.matchesTrained(), gf, ga,
+                team.knowledge(), team.trainingSetSize());
         if (variant.network()) {
-            out.printf(Locale.ROOT, "network: mae %.4f, agreement %.4f%n", team.mae(), team.agreement());
+            if (Double.isNaN(team.mae())) {
+                out.println("network: none yet (no experience, so no training set; the learners play at random)");
+            } else {
+                out.printf(Locale.ROOT, "network: mae %.4f, agreement %.4f%n", team.mae(), team.agreement());
+            }
         }
         out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s,"
                 + " filter %.1f s, network %.1f s)%n", simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9,

@@ -47,7 +47,7 @@ final class WatchCommand implements Command {
                 Set.of("home", "away", "home-sheet", "away-sheet", "seed", "minutes"), Set.of("quiet"));
         o.noPositional();
         long seed = o.integer("seed", MatchCommand.DEFAULT_SEED, Long.MIN_VALUE, Long.MAX_VALUE);
-        double minutes = o.positive("minutes", MatchCommand.DEFAULT_MINUTES, 1000);
+        double minutes = o.minutes(MatchCommand.DEFAULT_MINUTES);
         TeamSheet home = Teams.sheet(o, "home-sheet", true);
         TeamSheet away = Teams.sheet(o, "away-sheet", false);
         Policy[] policies = new Policy[Match.PLAYERS];

@@ -127,10 +127,14 @@ public final class ExperimentRunner {
         }
         try {
             List<String> lines = Files.readAllLines(f, StandardCharsets.UTF_8);
+            if (lines.isEmpty() || !lines.get(0).equals(ResultRow.HEADER)) {
+                throw new BadInputException(f + ":1: not the results header; delete the folder to start again");
+            }
             for (int i = 1; i < lines.size(); i++) {
                 ResultRow row = ResultRow.parse(lines.get(i));
-                if (row == null) {
-                    throw new BadInputException(f + ":" + (i + 1) + ": not a results row; delete the folder to start again");
+                if (row == null || !belongs(row)) {
+                    throw new BadInputException(f + ":" + (i + 1) + ": not a results row of this experiment;"
+                            + " delete the folder to start again");
                 }
                 r.add(row);
             }
@@ -138,6 +142,16 @@ public final class ExperimentRunner {
             throw new BadInputException("cannot read " + f + ": " + AtomicFiles.describe(e));
         }
         return r;
+    }
+
+    /** Whether a row read back names a team, seed and block this experiment has. */
+    private boolean belongs(ResultRow row) {
+        boolean reference = row.variant().equals("rule") || row.variant().equals("random");
+        boolean variant = config.variants().stream().anyMatch(v -> v.name().equals(row.variant()));
+        if (row.seed() < 1 || row.seed() > config.seeds()) {
+            return false;
+        }
+        return reference ? row.block() == 0 : variant && row.block() >= 1 && row.block() <= config.blocks();
     }
 
     private boolean hasRow(String variant, int seed, int block) {
@@ -224,6 +238,13 @@ public final class ExperimentRunner {
             ModelFolder.recover(state);
             LearningTeam team = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
                     ? ModelFolder.load(state, home) : new LearningTeam(variant, home, runSeed());
+            // A resumed team must be the one this job saved, not a model copied in by hand.
+            if (!team.variant().equals(variant) || team.seed() != runSeed()
+                    || team.matchesTrained() > config.trainingMatches()) {
+                throw new BadInputException(state + ": holds a " + team.variant().name() + " model with "
+                        + team.matchesTrained() + " matches, not this experiment's " + name + " seed " + (seed + 1)
+                        + "; delete the folder to start again");
+            }
             int t = config.trainPerBlock();
             for (int block = 1; block <= config.blocks(); block++) {
                 boolean trained = team.matchesTrained() >= block * t;

@@ -79,8 +79,7 @@ public final class Summary {
         for (Line l : ls) {
             sb.append(String.format(Locale.ROOT, "| %s | %d | %s | %s | %s | %+.2f [%+.2f, %+.2f] | %s |%n", l.variant(),
                     l.matches(), rate(l.win()), rate(l.draw()), rate(l.loss()), l.goalDiff().mean(), l.goalDiff().low(),
-                    l.goalDiff().high(), l.variant().equals("rule") || l.variant().equals("random") ? "-"
-                            : String.format(Locale.ROOT, "%,.0f", l.knowledge())));
+                    l.goalDiff().high(), knowledge(l, "%,.0f")));
         }
         sb.append('\n').append(verdict(ls, rows)).append('\n');
         return sb.toString();
@@ -95,10 +94,17 @@ public final class Summary {
         sb.append(String.format(Locale.ROOT, "%-22s %7s %6s %6s %6s %8s %10s%n", "team", "matches", "win", "draw", "loss",
                 "GD/match", "knowledge"));
         for (Line l : lines(rows, names)) {
-            sb.append(String.format(Locale.ROOT, "%-22s %7d %5.1f%% %5.1f%% %5.1f%% %+8.2f %10.0f%n", l.variant(), l.matches(),
-                    100 * l.win().mean(), 100 * l.draw().mean(), 100 * l.loss().mean(), l.goalDiff().mean(), l.knowledge()));
+            sb.append(String.format(Locale.ROOT, "%-22s %7d %5.1f%% %5.1f%% %5.1f%% %+8.2f %10s%n", l.variant(), l.matches(),
+                    100 * l.win().mean(), 100 * l.draw().mean(), 100 * l.loss().mean(), l.goalDiff().mean(),
+                    knowledge(l, "%.0f")));
         }
         return sb.toString();
+    }
+
+    /** A learner team's knowledge; the reference teams learn nothing and have none ("-"). */
+    private static String knowledge(Line l, String format) {
+        return l.variant().equals("rule") || l.variant().equals("random") ? "-"
+                : String.format(Locale.ROOT, format, l.knowledge());
     }
 
     /**

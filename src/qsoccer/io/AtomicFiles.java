@@ -46,9 +46,21 @@ public final class AtomicFiles {
     /** Writes bytes to {@code target} atomically: temp file in the same folder, then rename. */
     public static void writeBytes(Path target, StreamBody body) {
         Path abs = target.toAbsolutePath();
-        Path dir = abs.getParent();
         Path tmp = null;
         try {
+            // A link is followed, so the file it names gets the new content and the link stays.
+            for (int hops = 0; Files.isSymbolicLink(abs) && hops < 40; hops++) {
+                abs = abs.resolveSibling(Files.readSymbolicLink(abs)).normalize();
+            }
+            if (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs)) {
+                // A device or a pipe (/dev/stdout, a FIFO): written straight through; a rename
+                // would put a plain file in its place.
+                try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(abs), 1 << 16)) {
+                    body.write(out);
+                }
+                return;
+            }
+            Path dir = abs.getParent();
             if (dir != null) {
                 Files.createDirectories(dir);
             }
@@ -91,10 +103,19 @@ public final class AtomicFiles {
         if (e instanceof java.nio.file.AccessDeniedException) {
             return "permission denied";
         }
+        if (e instanceof java.nio.file.FileAlreadyExistsException f) {
+            return (f.getFile() == null ? "a file" : f.getFile()) + " is in the way (a file where a folder should be)";
+        }
+        if (e instanceof java.nio.charset.CharacterCodingException) {
+            return "not UTF-8 text";
+        }
         if (e instanceof java.nio.file.FileSystemException fs && fs.getReason() != null) {
             return fs.getReason();
         }
         String m = e.getMessage();
+        if (e.getClass() == IOException.class && m != null) {
+            return m.equals("Is a directory") ? "it is a folder" : m;
+        }
         String kind = e.getClass().getSimpleName().replace("Exception", "");
         return m == null ? kind : kind + " " + m;
     }

@@ -1,7 +1,7 @@
 package qsoccer.learn;
 
 import java.io.IOException;
-import java.io.Reader;
+import java.io.StringReader;
 import java.nio.charset.StandardCharsets;
 import java.nio.file.Files;
 import java.nio.file.Path;
@@ -92,8 +92,25 @@ public final class ModelFolder {
         if (!Files.isRegularFile(journal)) {
             return;
         }
+        List<String> lines;
         try {
-            for (String line : Files.readAllLines(journal, StandardCharsets.UTF_8)) {
+            lines = Files.readAllLines(journal, StandardCharsets.UTF_8);
+        } catch (IOException e) {
+            throw new BadInputException("cannot read " + journal + ": " + AtomicFiles.describe(e));
+        }
+        // Checked whole before anything moves: a journal edited by hand must not move or delete
+        // anything but this folder's own model files.
+        for (int i = 0; i < lines.size(); i++) {
+            String line = lines.get(i);
+            String name = line.startsWith("put ") ? line.substring(4)
+                    : line.startsWith("delete ") ? line.substring(7) : null;
+            if (name == null || !isModelFile(name)) {
+                throw new BadInputException(journal + ":" + (i + 1) + ": not a save journal line (put or delete of"
+                        + " a model file); delete the journal if no save is under way");
+            }
+        }
+        try {
+            for (String line : lines) {
                 if (line.startsWith("put ")) {
                     String name = line.substring(4);
                     Path from = dir.resolve("." + name + NEW);
@@ -101,7 +118,7 @@ public final class ModelFolder {
                         Files.move(from, dir.resolve(name), StandardCopyOption.ATOMIC_MOVE,
                                 StandardCopyOption.REPLACE_EXISTING);
                     }
-                } else if (line.startsWith("delete ")) {
+                } else {
                     Files.deleteIfExists(dir.resolve(line.substring(7)));
                 }
             }
@@ -183,9 +200,16 @@ public final class ModelFolder {
             throw new BadInputException(dir + " is not a model folder (no " + MANIFEST + ")");
         }
         Properties p = new Properties();
-        try (Reader r = Files.newBufferedReader(manifest, StandardCharsets.UTF_8)) {
-            p.load(r);
-        } catch (IOException | IllegalArgumentException e) {
+        try {
+            String text = Files.readString(manifest, StandardCharsets.UTF_8);
+            if (!text.endsWith("\n")) {
+                throw new BadInputException(manifest + ": truncated (its last line has no line end)");
+            }
+            p.load(new StringReader(text));
+        } catch (IOException e) {
+            throw new BadInputException(manifest + ": cannot read: " + AtomicFiles.describe(e));
+        } catch (IllegalArgumentException e) {
+            // Properties.load: a malformed \\uXXXX escape.
             throw new BadInputException(manifest + ": cannot read: " + e.getMessage());
         }
         int version = intValue(p, manifest, "format_version");
@@ -235,7 +259,9 @@ public final class ModelFolder {
             checkLegal(l.table, exp);
             if (v.network()) {
                 Path net = dir.resolve(networkFile(l.number));
-                if (Files.exists(net) || matches > 0) {
+                // A learner has a network once he has experience: his training set was not empty
+                // at the last retraining. A team that earned no reward yet has neither.
+                if (Files.exists(net) || l.table.size() > 0) {
                     l.network = NetworkFile.read(net, Inputs.COUNT, LearningTeam.HIDDEN, Action.COUNT);
                 }
             }

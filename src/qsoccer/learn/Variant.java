@@ -80,7 +80,10 @@ public record Variant(boolean decompose, boolean transfer, boolean network) {
         boolean d = false;
         boolean t = false;
         boolean n = false;
-        for (String part : w.split("\\+")) {
+        for (String part : w.split("\\+", -1)) {
+            if ((part.equals("decompose") && d) || (part.equals("transfer") && t) || (part.equals("network") && n)) {
+                throw new BadInputException("variant \"" + word + "\" names " + part + " twice");
+            }
             switch (part) {
                 case "decompose" -> d = true;
                 case "transfer" -> t = true;

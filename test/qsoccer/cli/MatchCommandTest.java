@@ -65,6 +65,15 @@ class MatchCommandTest {
         expectUserError(CliRunner.run("match", "stray"), "stray");
         expectUserError(CliRunner.run("nosuchcommand"), "nosuchcommand");
         expectUserError(CliRunner.run("match", "--trace", tmp.toString()), "--trace");
+        // A value left out before the next option is not taken for a file named "--quiet".
+        expectUserError(CliRunner.run("match", "--trace", "--quiet"), "--trace needs a value");
+        expectUserError(CliRunner.run("match", "--replay", "--seed", "3"), "--replay needs a value");
+        expectUserError(CliRunner.run("match", "--quiet", "--quiet"), "--quiet is given twice");
+        expectUserError(CliRunner.run("match", "--minutes", "1e-9"), "--minutes: must be at least one time step");
+        expectUserError(CliRunner.run("match", "--home", ""), "--home: expected rule, random or a model folder, got \"\"");
+        expectUserError(CliRunner.run("experiment", "--out", "", "--quick"), "--out: empty folder name");
+        expectUserError(CliRunner.run("experiment", "--variants", "plain,", "--quick"), "empty name in \"plain,\"");
+        expectUserError(CliRunner.run("train", "--variant", "decompose+decompose", "--model", "x"), "names decompose twice");
     }
 
     @Test

@@ -182,6 +182,16 @@ class ReplayCommandsTest {
                 "home-77");
         MatchCommandTest.expectUserError(CliRunner.run("export", f), "--csv");
         MatchCommandTest.expectUserError(CliRunner.run("export", f, f, "--csv", "x.csv"), "unexpected argument");
+        // An output that is the replay being read (or the trace of the same match) is refused unwritten.
+        long size = replay.toFile().length();
+        MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "3", "--out", f),
+                "--out: " + f + " is also the replay being read");
+        MatchCommandTest.expectUserError(CliRunner.run("export", f, "--csv", dir.resolve(".").resolve("r.qsr").toString()),
+                "is also the replay being read");
+        assertEquals(size, replay.toFile().length());
+        String same = dir.resolve("same.x").toString();
+        MatchCommandTest.expectUserError(CliRunner.run("match", "--minutes", "0.1", "--trace", same, "--replay", same),
+                "--replay: " + same + " is also the --trace file");
         MatchCommandTest.expectUserError(CliRunner.run("watch", "--minutes", "zero"), "--minutes");
         MatchCommandTest.expectUserError(CliRunner.run("watch", "--home", "nonsense"), "--home");
     }

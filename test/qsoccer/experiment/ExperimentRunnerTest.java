@@ -67,4 +67,31 @@ class ExperimentRunnerTest {
         Path file = Files.writeString(tmp.resolve("afile"), "x");
         assertThrows(BadInputException.class, () -> new ExperimentRunner(small, file, 1, null).run());
     }
+
+    @Test
+    void aResumeRefusesAModelOrRowsItDidNotWrite() throws IOException {
+        Path dir = tmp.resolve("run");
+        new ExperimentRunner(TINY, dir, 1, null).run();
+        Path results = dir.resolve("results.csv");
+        List<String> lines = Files.readAllLines(results);
+        // A proposed model copied in place of the plain one, whose last row is gone.
+        Path plain = dir.resolve("models/plain-seed1");
+        for (Path f : Files.list(plain).toList()) {
+            Files.delete(f);
+        }
+        for (Path f : Files.list(dir.resolve("models/proposed-seed1")).toList()) {
+            Files.copy(f, plain.resolve(f.getFileName()));
+        }
+        Files.write(results, lines.subList(0, lines.size() - 1));
+        BadInputException e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
+        assertTrue(e.getMessage().contains("holds a proposed model"), e.getMessage());
+        // A hand-edited header, and a row of a block the experiment does not have.
+        Files.write(results, List.of(lines.get(0).replace("wins", "won")));
+        e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
+        assertTrue(e.getMessage().endsWith("results.csv:1: not the results header; delete the folder to start again"),
+                e.getMessage());
+        Files.write(results, List.of(lines.get(0), lines.get(3).replaceFirst(",1,", ",7,")));
+        e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
+        assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment"), e.getMessage());
+    }
 }

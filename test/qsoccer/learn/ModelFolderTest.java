@@ -142,4 +142,50 @@ class ModelFolderTest {
         Path f = Files.writeString(tmp.resolve("f.png"), "x");
         assertEquals(f + " is a file, not a model folder", refusal(f));
     }
+
+    @Test
+    void aNetworkTeamThatEarnedNothingYetReadsBack() throws IOException {
+        // A first match without a single reward: no experience, so no training set and no network.
+        LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 4);
+        t.afterMatch();
+        Path dir = tmp.resolve("m");
+        ModelFolder.save(t, dir);
+        assertFalse(Files.exists(dir.resolve("network-2.txt")));
+        LearningTeam back = ModelFolder.load(dir, TeamSheet.defaultHome());
+        assertEquals(1, back.matchesTrained());
+        assertEquals(null, back.learners().get(0).network);
+    }
+
+    @Test
+    void aLearnerWithExperienceNeedsHisNetworkFile() throws IOException {
+        Path dir = tmp.resolve("m");
+        ModelFolder.save(team(Variant.PROPOSED, 6), dir);
+        Files.delete(dir.resolve("network-2.txt"));
+        assertEquals(dir.resolve("network-2.txt") + ": no such network file", refusal(dir));
+    }
+
+    @Test
+    void aJournalEditedByHandTouchesNothingOutsideTheModel() throws IOException {
+        Path dir = tmp.resolve("m");
+        ModelFolder.save(team(Variant.PROPOSED, 7), dir);
+        Path victim = Files.writeString(tmp.resolve("victim.txt"), "keep me\n");
+        Files.writeString(dir.resolve(ModelFolder.JOURNAL), "delete experience-2.csv\ndelete ../victim.txt\n");
+        assertEquals(dir.resolve(ModelFolder.JOURNAL) + ":2: not a save journal line (put or delete of a model file);"
+                + " delete the journal if no save is under way", refusal(dir));
+        // Checked whole before acting: not even the first, valid line ran.
+        assertTrue(Files.exists(victim));
+        assertTrue(Files.exists(dir.resolve("experience-2.csv")));
+        Files.writeString(dir.resolve(ModelFolder.JOURNAL), "garbage\n");
+        assertTrue(refusal(dir).contains(":1: not a save journal line"));
+    }
+
+    @Test
+    void aManifestCutAtItsLastLineIsRefused() throws IOException {
+        Path dir = tmp.resolve("m");
+        ModelFolder.save(team(Variant.PROPOSED, 8), dir);
+        Path manifest = dir.resolve(ModelFolder.MANIFEST);
+        String text = Files.readString(manifest);
+        Files.writeString(manifest, text.substring(0, text.length() - 3));
+        assertEquals(manifest + ": truncated (its last line has no line end)", refusal(dir));
+    }
 }
