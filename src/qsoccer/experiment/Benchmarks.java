@@ -138,7 +138,10 @@ public final class Benchmarks {
             return n / ((System.nanoTime() - t0) / 1e9);
         });
         sink.figure("network_train_examples_per_s", String.format(java.util.Locale.ROOT, "%.0f", train));
-        int matches = 8;
+        // A block of the default experiment's evaluation matches, so that the last match's
+        // tail, when one thread has finished and the other has not, weighs as much as it does
+        // in an experiment's evaluation.
+        int matches = ExperimentConfig.defaults().evalMatches();
         LongSupplier one = () -> {
             long t0 = System.nanoTime();
             MatchSeries.play(home, i -> side("rule"), away, i -> side("rule"), matches, i -> Seeds.derive(5, i), minutes, 1);
@@ -149,10 +152,22 @@ public final class Benchmarks {
             MatchSeries.play(home, i -> side("rule"), away, i -> side("rule"), matches, i -> Seeds.derive(5, i), minutes, 2);
             return System.nanoTime() - t0;
         };
-        double t1 = median(() -> one.getAsLong());
-        double t2 = median(() -> two.getAsLong());
-        sink.figure("matches_per_s_10min_2threads", String.format(java.util.Locale.ROOT, "%.2f", matches / (t2 / 1e9)));
-        sink.figure("experiment_speedup_2threads", String.format(java.util.Locale.ROOT, "%.2f", t1 / t2));
+        // One thread and two timed back to back and the ratio taken per pair: this host's speed
+        // drifts by tens of percent within a minute, and a pair sees the same drift.
+        one.getAsLong();
+        two.getAsLong();
+        double[] ratio = new double[repeats];
+        double[] perSecond = new double[repeats];
+        for (int i = 0; i < repeats; i++) {
+            long t1 = one.getAsLong();
+            long t2 = two.getAsLong();
+            ratio[i] = (double) t1 / t2;
+            perSecond[i] = matches / (t2 / 1e9);
+        }
+        Arrays.sort(ratio);
+        Arrays.sort(perSecond);
+        sink.figure("matches_per_s_10min_2threads", String.format(java.util.Locale.ROOT, "%.2f", perSecond[repeats / 2]));
+        sink.figure("experiment_speedup_2threads", String.format(java.util.Locale.ROOT, "%.2f", ratio[repeats / 2]));
         Map<String, String> extra = new LinkedHashMap<>();
         extra.put("replay_write_mb_per_90min", String.format(java.util.Locale.ROOT, "%.2f", replayMb(scratch, home, away)));
         extra.put("heap_mb_experiment_quick", String.format(java.util.Locale.ROOT, "%.0f", quickHeap(scratch)));
