@@ -69,6 +69,14 @@ public enum Action {
     /** Number of actions. */
     public static final int COUNT = 28;
 
+    /**
+     * The name shown to a user: Table 4-3's, with the type added where two actions share a name
+     * (19 and 24 are both "Heading").
+     */
+    public String displayName() {
+        return this == HEADING_PASS ? "Heading (pass)" : this == HEADING_SHOOT ? "Heading (shot)" : label();
+    }
+
     /** Table 4-3's action types. */
     public enum Type { DEFENSIVE_MOVE, ATTACKING_MOVE, PASSING, SHOOTING, INTERCEPTION, COMBINATION }
 

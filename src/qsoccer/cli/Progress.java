@@ -14,7 +14,22 @@ final class Progress {
 
     Progress(PrintStream err, boolean quiet) {
         this.err = err;
-        this.on = !quiet && System.console() != null && err == System.err;
+        this.on = !quiet && err == System.err && stderrIsTerminal();
+    }
+
+    /**
+     * Whether stderr is a terminal. Java has no test for stderr itself: on Linux its file
+     * descriptor's link names the device ({@code /dev/pts/N}, {@code /dev/ttyN}); elsewhere
+     * {@link System#console()} (stdin and stdout a terminal) stands in for it.
+     */
+    private static boolean stderrIsTerminal() {
+        java.nio.file.Path fd = java.nio.file.Path.of("/proc/self/fd/2");
+        try {
+            String target = java.nio.file.Files.readSymbolicLink(fd).toString();
+            return target.startsWith("/dev/pts/") || target.startsWith("/dev/tty");
+        } catch (java.io.IOException | UnsupportedOperationException | SecurityException e) {
+            return System.console() != null;
+        }
     }
 
     /** Whether the line is shown at all (so callers can skip building it). */

@@ -3,9 +3,10 @@ package qsoccer.learn;
 import qsoccer.match.Role;
 
 /**
- * Role-based goal decomposition, thesis Figure 5-1. With the ball: scoring 100 (defender 90),
- * the ball into the opponent penalty area 90 (midfielder 80; the figure gives defenders none),
- * a successful pass 80 (midfielder 90, defender 90), losing the ball or an own goal 0. Without
+ * Role-based goal decomposition, thesis Figure 5-1 as the SPEC states it. With the ball: scoring
+ * 100 (defender 90), the ball into the opponent penalty area 90 (midfielder 80; the figure gives
+ * defenders none, the SPEC names only the midfielder's exception, and the SPEC wins), a
+ * successful pass 80 (midfielder 90, defender 90), losing the ball or an own goal 0. Without
  * the ball: winning it 100, reaching the right zone 90. And 100 to all when the team wins.
  * The team's goals and concessions as such earn nothing here: the subtasks stand in for them.
  */
@@ -22,11 +23,7 @@ public final class DecomposedRewards implements RewardScheme {
         if (teamHasBall) {
             return switch (event) {
                 case SCORE -> role == Role.DEF ? 90 : 100;
-                case BALL_INTO_BOX -> switch (role) {
-                    case ATT -> 90;
-                    case MID -> 80;
-                    default -> Double.NaN;
-                };
+                case BALL_INTO_BOX -> role == Role.MID ? 80 : 90;
                 case PASS_COMPLETED -> role == Role.ATT ? 80 : 90;
                 case LOST_BALL, OWN_GOAL -> 0;
                 default -> Double.NaN;

@@ -38,7 +38,7 @@ public final class InspectorText {
         b.append(String.format(Locale.ROOT, "<br>view range %.1f m, decides every %.2f s", body.viewRange,
                 body.decisionInterval));
         int now = f.action[i];
-        b.append("<p><b>Doing:</b> ").append(now == 0 ? "nothing yet" : actionName(now)).append("</p>");
+        b.append("<p><b>Doing:</b> ").append(now != 0 ? actionName(now) : d != null ? actionName(d.action()) : "nothing yet").append("</p>");
 
         b.append("<p><b>Last decision</b>");
         if (d == null) {
@@ -60,7 +60,7 @@ public final class InspectorText {
         b.append("<b>Inputs</b> (&#9632; set)<table cellspacing=0 cellpadding=0>");
         for (int n = 1; n <= Inputs.COUNT; n++) {
             boolean on = d.input(n);
-            b.append("<tr><td>").append(on ? "&#9632;" : "&#9633;").append("</td><td align=right>")
+            b.append("<tr><td>").append(on ? "&#9632;" : "&#9633;").append("</td><td align=right>&nbsp;")
                     .append(n).append("&nbsp;</td><td>");
             if (on) {
                 b.append("<b>").append(esc(Inputs.name(n))).append("</b>");
@@ -91,13 +91,14 @@ public final class InspectorText {
                     .append(" policy: no scores (its choice is not a ranking)</font></p>");
             return;
         }
-        b.append("</p><table cellspacing=0 cellpadding=1>");
+        b.append(" (&#9654; chosen)</p><table cellspacing=0 cellpadding=1>");
         int rank = 1;
         for (int id : ranked(d)) {
             boolean chosen = id == d.action();
-            b.append("<tr><td align=right>").append(rank++).append(".</td><td align=right>&nbsp;[")
+            b.append("<tr><td>").append(chosen ? "&#9654;" : "").append("</td><td align=right>").append(rank++)
+                    .append(".</td><td align=right>&nbsp;[")
                     .append(id).append("]&nbsp;</td><td>").append(chosen ? "<b>" : "")
-                    .append(esc(Action.of(id).label())).append(chosen ? " &larr; chosen</b>" : "")
+                    .append(esc(Action.of(id).displayName())).append(chosen ? "</b>" : "")
                     .append("&nbsp;</td><td align=right>")
                     .append(String.format(Locale.ROOT, "%.4f", d.scores()[id - 1])).append("</td></tr>");
         }
@@ -123,7 +124,7 @@ public final class InspectorText {
     }
 
     static String actionName(int id) {
-        return id + " " + esc(Action.of(id).label());
+        return id + " " + esc(Action.of(id).displayName());
     }
 
     private static String esc(String s) {

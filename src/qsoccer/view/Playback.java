@@ -93,18 +93,21 @@ public final class Playback {
         playing = !playing;
     }
 
-    /** Pauses and moves to the next frame. */
+    /**
+     * Pauses and moves to the frame after the one nearest to now: the clock shows the nearest
+     * frame's time, so every step shows a new one (paused at 1.37 s, shown as 1.4, it goes to 1.5).
+     */
     public void stepForward() {
         playing = false;
         double fs = source.info().frameSeconds();
-        setTime((Math.floor(time / fs + 1e-6) + 1) * fs);
+        setTime((Math.round(time / fs) + 1) * fs);
     }
 
-    /** Pauses and moves to the previous frame. */
+    /** Pauses and moves to the frame before the one nearest to now. */
     public void stepBack() {
         playing = false;
         double fs = source.info().frameSeconds();
-        setTime((Math.ceil(time / fs - 1e-6) - 1) * fs);
+        setTime((Math.round(time / fs) - 1) * fs);
     }
 
     /** Jumps {@link #JUMP} seconds forward (or back, with a negative sign). */

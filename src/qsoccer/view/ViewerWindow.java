@@ -54,6 +54,16 @@ public final class ViewerWindow {
     private final JToggleButton zones = new JToggleButton("Zones");
     private final JToggleButton help = new JToggleButton("Help");
     private final Timer timer;
+    private Shown lastShown;
+
+    /** What the window shows, to tell whether a timer tick must redraw. */
+    private record Shown(FrameSource source, double time, double edge, int selected, boolean zones, boolean help,
+                         double speed, boolean playing) {
+        static Shown of(Playback p) {
+            return new Shown(p.source(), p.time(), p.source().lastTime(), p.selected(), p.zones(), p.help(),
+                    p.speed(), p.playing());
+        }
+    }
     private final Frame inspected = new Frame();
     private final List<Runnable> closeHooks = new ArrayList<>();
     private String inspectorHtml = "";
@@ -232,7 +242,14 @@ public final class ViewerWindow {
         double dt = Math.min(0.25, (now - lastNanos) / 1e9);
         lastNanos = now;
         playback.advance(dt);
-        refresh();
+        // Paused on a finished recording nothing changes: repainting 60 times a second anyway
+        // would keep a core busy for a still picture. Only a change (play, a key, a click, a
+        // live match's new frames) is drawn.
+        Shown now2 = Shown.of(playback);
+        if (!now2.equals(lastShown)) {
+            lastShown = now2;
+            refresh();
+        }
         if (!failureShown && playback.source() instanceof LiveMatch live && live.failure() != null) {
             failureShown = true;
             JOptionPane.showMessageDialog(frame, "The match stopped: " + live.failure(), "qsoccer",

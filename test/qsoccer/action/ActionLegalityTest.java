@@ -68,4 +68,14 @@ class ActionLegalityTest {
             assertEquals(a.id() >= 20 && a.id() <= 25, a.isShot(), a.toString());
         }
     }
+
+    @Test
+    void everyActionHasADistinctDisplayName() {
+        java.util.Set<String> names = new java.util.HashSet<>();
+        for (Action a : Action.values()) {
+            assertTrue(names.add(a.displayName()), "shown twice: " + a.displayName());
+        }
+        assertEquals("Heading (pass)", Action.of(19).displayName());
+        assertEquals("Heading (shot)", Action.of(24).displayName());
+    }
 }

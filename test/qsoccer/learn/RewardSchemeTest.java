@@ -27,7 +27,7 @@ class RewardSchemeTest {
         "MID, true, LOST_BALL, 0",
         "MID, true, OWN_GOAL, 0",
         "DEF, true, SCORE, 90",
-        "DEF, true, BALL_INTO_BOX, NaN",
+        "DEF, true, BALL_INTO_BOX, 90",
         "DEF, true, PASS_COMPLETED, 90",
         "DEF, true, LOST_BALL, 0",
         "DEF, true, OWN_GOAL, 0",

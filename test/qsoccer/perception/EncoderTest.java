@@ -243,12 +243,10 @@ class EncoderTest {
     }
 
     /**
-     * SPEC violation check (SPEC "The 35-input encoder", input 8 "ball seen in the centre sector";
-     * SPEC "Perception": the three view sensors cover the cone in front of the player). A player
-     * carrying the ball has it 0.58 m straight ahead of him, inside the centre sector, so input 8
-     * must be 1. SPEC VIOLATION found by this test: src/qsoccer/perception/Sensors.java lines 56-57
-     * record the ball at the controller's own feet with code AROUND, so inputs 7-9 are all 0 for
-     * every ball carrier.
+     * SPEC "The 35-input encoder", input 8 "ball seen in the centre sector", and "Perception": the
+     * three view sensors cover the cone in front of the player. A player carrying the ball has it
+     * 0.58 m straight ahead of him, inside the centre sector, so input 8 must be 1 (the sensors
+     * record the ball at his own feet in the centre sector, not as merely around him).
      */
     @Test
     @DisplayName("input 8 (SPEC): the ball carried at his feet, straight ahead, is in sensor 2")

@@ -43,12 +43,12 @@ class InspectorTextTest {
         assertTrue(html.contains(Inputs.toString(d.inputs())));
         assertTrue(html.contains("view range"));
         if (f.action[i] > 0) {
-            assertTrue(html.contains(Action.of(f.action[i]).label()));
+            assertTrue(html.contains(Action.of(f.action[i]).displayName()));
         }
         List<Integer> ranked = InspectorText.ranked(d);
         assertEquals(d.action(), ranked.get(0), "the chosen action has the top score");
         assertEquals(Integer.bitCount(legalMask(d)), ranked.size(), "every legal action, ranked");
-        assertTrue(html.contains("&larr;"), "the choice is marked");
+        assertTrue(html.contains("<tr><td>&#9654;</td><td align=right>1.</td>"), "the choice is marked, first");
     }
 
     private static int legalMask(DecisionRecord d) {

@@ -62,9 +62,12 @@ class PlaybackTest {
         assertEquals(10.1, p.time(), 1e-9);
         p.seek(10.04);
         p.stepBack();
-        assertEquals(10.0, p.time(), 1e-9);
+        assertEquals(9.9, p.time(), 1e-9, "from the frame the clock shows (10.0)");
+        p.seek(1.37);
+        p.stepForward();
+        assertEquals(1.5, p.time(), 1e-9, "the clock shows 1.4 at 1.37: the step shows 1.5");
         p.jump(1);
-        assertEquals(15.0, p.time(), 1e-9);
+        assertEquals(6.5, p.time(), 1e-9);
         p.seek(-3);
         assertEquals(0, p.time());
         p.seek(1e9);
