@@ -61,7 +61,9 @@ public final class FramePainter {
         Viewport v = Viewport.fit(width, height);
         g.setColor(Palette.BACKGROUND);
         g.fillRect(0, 0, width, height);
-        PitchPainter.paint(g, v, o.zones());
+        boolean selected = o.selected() >= 0 && o.selected() < Match.PLAYERS;
+        // With a player inspected, his own frame's zones: the encoder's view of the pitch for him.
+        PitchPainter.paint(g, v, o.zones(), selected ? MatchInfo.side(o.selected()).attackSign() : 0);
         if (o.selected() >= 0 && o.selected() < Match.PLAYERS) {
             sensors(g, v, info, f, o.selected());
         }

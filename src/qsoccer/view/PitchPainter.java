@@ -23,16 +23,25 @@ import qsoccer.physics.Pitch;
 public final class PitchPainter {
     private PitchPainter() {}
 
-    /** Paints the field into the viewport. */
+    /** Paints the field into the viewport, with the zones of both teams' frames when asked. */
     public static void paint(Graphics2D g, Viewport v, boolean zones) {
+        paint(g, v, zones, 0);
+    }
+
+    /**
+     * Paints the field; with {@code zones}, the encoder's zones of the frame of a player who
+     * attacks toward {@code attackSign} (+1 or -1: his centering areas only at that end), or of
+     * both frames with 0.
+     */
+    public static void paint(Graphics2D g, Viewport v, boolean zones, int attackSign) {
         grass(g, v);
         if (zones) {
-            zones(g, v);
+            zones(g, v, attackSign);
         }
         lines(g, v);
         goals(g, v);
         if (zones) {
-            legend(g, v);
+            legend(g, v, attackSign);
         }
     }
 
@@ -112,8 +121,12 @@ public final class PitchPainter {
         g.setStroke(old);
     }
 
-    /** The areas of Figure 4-1. They are the same for both teams' frames, so both ends are drawn. */
-    private static void zones(Graphics2D g, Viewport v) {
+    /**
+     * The areas of Figure 4-1. Penalty and long-shot areas, wings, centre and thirds lie the same
+     * in both teams' frames; the centering areas are at the attacking end only, so without a
+     * player's frame (attackSign 0) both ends get them.
+     */
+    private static void zones(Graphics2D g, Viewport v, int attackSign) {
         double hx = Pitch.HALF_LENGTH;
         double hy = Pitch.HALF_WIDTH;
         double in = Zones.WING_INNER;
@@ -122,6 +135,9 @@ public final class PitchPainter {
         g.fill(rect(v, -hx, -hy, hx, -in));
         g.setColor(Palette.ZONE_CENTERING);
         for (int s = -1; s <= 1; s += 2) {
+            if (attackSign != 0 && s != attackSign) {
+                continue;
+            }
             double from = s * Zones.CENTERING_FROM_X;
             g.fill(rect(v, Math.min(from, s * hx), in, Math.max(from, s * hx), hy));
             g.fill(rect(v, Math.min(from, s * hx), -hy, Math.max(from, s * hx), -in));
@@ -137,6 +153,17 @@ public final class PitchPainter {
         g.setColor(Palette.ZONE_CENTRE);
         g.fill(rect(v, -hx, -Zones.CENTRE_HALF_WIDTH, hx, Zones.CENTRE_HALF_WIDTH));
         Stroke old = g.getStroke();
+        // Where areas overlap their tints blend into colours of no legend entry: an outline in
+        // each area's own colour keeps the penalty and long-shot areas readable.
+        g.setStroke(new BasicStroke((float) Math.max(1.5, v.len(0.25))));
+        for (int s = -1; s <= 1; s += 2) {
+            double a = s * (hx - Zones.PENALTY_DEPTH);
+            double b = s * (hx - Zones.LONG_SHOT_FAR);
+            g.setColor(opaque(Palette.ZONE_LONG_SHOT));
+            g.draw(rect(v, Math.min(a, b), -Zones.PENALTY_HALF_WIDTH, Math.max(a, b), Zones.PENALTY_HALF_WIDTH));
+            g.setColor(opaque(Palette.ZONE_PENALTY));
+            g.draw(rect(v, Math.min(a, s * hx), -Zones.PENALTY_HALF_WIDTH, Math.max(a, s * hx), Zones.PENALTY_HALF_WIDTH));
+        }
         float w = (float) Math.max(1.0, v.len(0.15));
         g.setStroke(new BasicStroke(w, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {4 * w, 3 * w}, 0f));
         g.setColor(Palette.ZONE_THIRD);
@@ -146,8 +173,10 @@ public final class PitchPainter {
         g.setStroke(old);
     }
 
-    private static void legend(Graphics2D g, Viewport v) {
-        String[] names = {"penalty area", "long-shot area", "wing", "centering area", "centre area", "thirds"};
+    private static void legend(Graphics2D g, Viewport v, int attackSign) {
+        String centering = attackSign > 0 ? "centering area (attacking ->)"
+                : attackSign < 0 ? "centering area (attacking <-)" : "centering area (either end)";
+        String[] names = {"penalty area", "long-shot area", "wing", centering, "centre area", "thirds"};
         Color[] colors = {Palette.ZONE_PENALTY, Palette.ZONE_LONG_SHOT, Palette.ZONE_WING, Palette.ZONE_CENTERING,
             Palette.ZONE_CENTRE, Palette.ZONE_THIRD};
         Font font = new Font(Font.SANS_SERIF, Font.PLAIN, (int) Math.max(9, Math.min(13, v.scale() * 1.2)));
@@ -170,6 +199,10 @@ public final class PitchPainter {
             g.setColor(Palette.TEXT);
             g.drawString(names[i], x + box + 6, yy + fm.getAscent());
         }
+    }
+
+    private static Color opaque(Color c) {
+        return new Color(c.getRed(), c.getGreen(), c.getBlue(), 220);
     }
 
     static Rectangle2D rect(Viewport v, double x0, double y0, double x1, double y1) {
