@@ -243,7 +243,8 @@ public final class FramePainter {
         int bar = (int) Math.round(bottom - Pitch.GOAL_HEIGHT * perMetre);
         g.setColor(Color.WHITE);
         g.drawLine(axis - 8, bar, s.x + s.width - 3, bar);
-        g.drawString("bar", axis + 2, bar - 2);
+        // Right of the axis where the strip is wide enough, else as far right as it fits.
+        g.drawString("bar", Math.max(s.x + 1, Math.min(axis + 2, s.x + s.width - fm.stringWidth("bar") - 2)), bar - 2);
         g.setColor(Palette.GRASS);
         g.fillRect(s.x + 2, bottom, s.width - 4, 3);
         double h = lift(f);
@@ -268,7 +269,25 @@ public final class FramePainter {
         int top = v.top();
         g.setColor(Palette.SCOREBOARD);
         g.fillRect(0, 0, v.width(), top);
+        String score = info.home().name() + "  " + f.homeGoals + " - " + f.awayGoals + "  " + info.away().name();
+        String clock = Clock.format(f.time) + "  " + Clock.period(info, f.time);
+        // The three parts side by side with room between them: a narrow window gets a smaller
+        // font, and if even the smallest does not fit, no status (the window's own bar has it).
         Font font = new Font(Font.SANS_SERIF, Font.BOLD, Math.max(11, top - 10));
+        boolean withStatus = status != null && !status.isEmpty();
+        for (int size = font.getSize(); ; size--) {
+            font = font.deriveFont((float) size);
+            FontMetrics m = g.getFontMetrics(font);
+            int half = Math.max(m.stringWidth(score) + 8,
+                    withStatus ? g.getFontMetrics(font.deriveFont(Font.PLAIN)).stringWidth(status) + 8 : 0);
+            if (m.stringWidth(clock) + 2 * (half + 12) <= v.width()) {
+                break;
+            }
+            if (size <= 9) {
+                withStatus = false;
+                break;
+            }
+        }
         g.setFont(font);
         FontMetrics fm = g.getFontMetrics();
         int base = (top + fm.getAscent() - fm.getDescent()) / 2;
@@ -276,10 +295,9 @@ public final class FramePainter {
         x = text(g, info.home().name(), x, base, Palette.HOME);
         x = text(g, "  " + f.homeGoals + " - " + f.awayGoals + "  ", x, base, Palette.TEXT);
         text(g, info.away().name(), x, base, Palette.AWAY);
-        String clock = Clock.format(f.time) + "  " + Clock.period(info, f.time);
         g.setColor(Palette.TEXT);
         g.drawString(clock, (v.width() - fm.stringWidth(clock)) / 2, base);
-        if (status != null && !status.isEmpty()) {
+        if (withStatus) {
             g.setFont(font.deriveFont(Font.PLAIN));
             FontMetrics sm = g.getFontMetrics();
             g.setColor(Palette.DIM_TEXT);
