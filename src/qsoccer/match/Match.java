@@ -461,8 +461,11 @@ public final class Match {
         return Goalkeeping.inOwnArea(p);
     }
 
-    // Against an opponent's shot the keeper's reach depends on the time since it was struck.
-    private double keeperHandsReach(Player k, double now) {
+    /**
+     * A keeper's reach with his hands now: against an opponent's shot it depends on the time since
+     * it was struck; otherwise (a loose ball, a pass, his own side's shot) it is his full reach.
+     */
+    double keeperHandsReach(Player k, double now) {
         if (shooter < 0 || players[shooter].side == k.side) {
             return Goalkeeping.reach(k);
         }

@@ -40,4 +40,25 @@ class GoalkeepingTest {
         outfielder.y = 0;
         assertFalse(Goalkeeping.inOwnArea(outfielder));
     }
+
+    @Test
+    void fullReachExceptAgainstAnOpponentsShot() {
+        double full = Goalkeeping.reach(keeper);
+        assertEquals(full, m.keeperHandsReach(keeper, m.time()), 0.0, "a loose ball: his whole dive");
+        // An opponent shoots: at the moment of the shot only the set reach, stretching after it.
+        int away = Match.first(Side.AWAY) + 9;
+        m.player(away).x = -40;
+        m.player(away).y = 0;
+        m.giveBall(away);
+        assertTrue(m.kick(away, -20, 0, 0, 0, 20, EventType.SHOT));
+        assertEquals(Goalkeeping.SET_REACH, m.keeperHandsReach(keeper, m.time()), 1e-12);
+        assertEquals(Goalkeeping.handsReach(keeper, 0.3), m.keeperHandsReach(keeper, m.time() + 0.3), 1e-12);
+        // His own side's shot (from the far end) leaves his reach whole.
+        int home = Match.first(Side.HOME) + 9;
+        m.player(home).x = 30;
+        m.player(home).y = 0;
+        m.giveBall(home);
+        assertTrue(m.kick(home, 20, 0, 0, 0, 20, EventType.SHOT));
+        assertEquals(full, m.keeperHandsReach(keeper, m.time()), 0.0);
+    }
 }
