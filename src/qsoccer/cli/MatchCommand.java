@@ -62,6 +62,11 @@ final class MatchCommand implements Command {
         Path trace = o.outputFile("trace");
         Path replay = o.outputFile("replay");
         Options.notSameFile("replay", replay, "the --trace file", trace);
+        for (String sheet : new String[] {"home-sheet", "away-sheet"}) {
+            Path in = o.has(sheet) && !o.string(sheet, "").isBlank() ? Path.of(o.string(sheet, "")) : null;
+            Options.notSameFile("trace", trace, "the --" + sheet + " file", in);
+            Options.notSameFile("replay", replay, "the --" + sheet + " file", in);
+        }
         TeamSheet home = Teams.sheet(o, "home-sheet", true);
         TeamSheet away = Teams.sheet(o, "away-sheet", false);
         Policy[] policies = new Policy[Match.PLAYERS];

@@ -138,9 +138,9 @@ public final class Benchmarks {
             return n / ((System.nanoTime() - t0) / 1e9);
         });
         sink.figure("network_train_examples_per_s", String.format(java.util.Locale.ROOT, "%.0f", train));
-        // A block of the default experiment's evaluation matches, so that the last match's
-        // tail, when one thread has finished and the other has not, weighs as much as it does
-        // in an experiment's evaluation.
+        // Matches in parallel as `evaluate --threads 2` plays them (an experiment runs its jobs
+        // in parallel instead), on as many as a default experiment's evaluation block: with
+        // only a few, the last match running alone on one thread weighs more than in real use.
         int matches = ExperimentConfig.defaults().evalMatches();
         LongSupplier one = () -> {
             long t0 = System.nanoTime();
@@ -153,14 +153,22 @@ public final class Benchmarks {
             return System.nanoTime() - t0;
         };
         // One thread and two timed back to back and the ratio taken per pair: this host's speed
-        // drifts by tens of percent within a minute, and a pair sees the same drift.
+        // drifts by tens of percent within a minute, and a pair sees the same drift. Which goes
+        // first alternates, so that a steady drift does not favour either.
         one.getAsLong();
         two.getAsLong();
         double[] ratio = new double[repeats];
         double[] perSecond = new double[repeats];
         for (int i = 0; i < repeats; i++) {
-            long t1 = one.getAsLong();
-            long t2 = two.getAsLong();
+            long t1;
+            long t2;
+            if (i % 2 == 0) {
+                t1 = one.getAsLong();
+                t2 = two.getAsLong();
+            } else {
+                t2 = two.getAsLong();
+                t1 = one.getAsLong();
+            }
             ratio[i] = (double) t1 / t2;
             perSecond[i] = matches / (t2 / 1e9);
         }

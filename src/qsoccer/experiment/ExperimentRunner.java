@@ -127,7 +127,11 @@ public final class ExperimentRunner {
         }
         try {
             List<String> lines = Files.readAllLines(f, StandardCharsets.UTF_8);
-            if (lines.isEmpty() || !lines.get(0).equals(ResultRow.HEADER)) {
+            if (lines.isEmpty()) {
+                // Written atomically but not synced: after a power cut it can be empty. No rows yet.
+                return r;
+            }
+            if (!lines.get(0).equals(ResultRow.HEADER)) {
                 throw new BadInputException(f + ":1: not the results header; delete the folder to start again");
             }
             for (int i = 1; i < lines.size(); i++) {
@@ -239,11 +243,15 @@ public final class ExperimentRunner {
             LearningTeam team = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
                     ? ModelFolder.load(state, home) : new LearningTeam(variant, home, runSeed());
             // A resumed team must be the one this job saved, not a model copied in by hand.
-            if (!team.variant().equals(variant) || team.seed() != runSeed()
-                    || team.matchesTrained() > config.trainingMatches()) {
-                throw new BadInputException(state + ": holds a " + team.variant().name() + " model with "
-                        + team.matchesTrained() + " matches, not this experiment's " + name + " seed " + (seed + 1)
-                        + "; delete the folder to start again");
+            String foreign = !team.variant().equals(variant) ? "a " + team.variant().name() + " model"
+                    : team.seed() != runSeed() ? "a model of another seed (" + team.seed() + ")"
+                    : team.matchesTrained() > config.trainingMatches()
+                            ? "a model of " + team.matchesTrained() + " matches, more than the experiment's "
+                                    + config.trainingMatches()
+                            : null;
+            if (foreign != null) {
+                throw new BadInputException(state + ": holds " + foreign + ", not this experiment's " + name
+                        + " seed " + (seed + 1) + "; delete the folder to start again");
             }
             int t = config.trainPerBlock();
             for (int block = 1; block <= config.blocks(); block++) {

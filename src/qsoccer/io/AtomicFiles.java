@@ -48,17 +48,27 @@ public final class AtomicFiles {
         Path abs = target.toAbsolutePath();
         Path tmp = null;
         try {
-            // A link is followed, so the file it names gets the new content and the link stays.
-            for (int hops = 0; Files.isSymbolicLink(abs) && hops < 40; hops++) {
-                abs = abs.resolveSibling(Files.readSymbolicLink(abs)).normalize();
-            }
-            if (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs)) {
-                // A device or a pipe (/dev/stdout, a FIFO): written straight through; a rename
-                // would put a plain file in its place.
-                try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(abs), 1 << 16)) {
+            // A device, a pipe or a process's stream (/dev/stdout, /dev/fd/N, a FIFO, a shell's
+            // >(...)): written straight through, as the system resolves it; a rename would put a
+            // plain file in its place, or replace the file a shell's >> appends to.
+            if (abs.startsWith("/dev") || abs.startsWith("/proc")
+                    || (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs))) {
+                // Appending, never truncating or creating: /dev/stdout opened again must not
+                // cut a file the shell opened for >>, and nothing is made under /dev.
+                try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(abs,
+                        java.nio.file.StandardOpenOption.WRITE, java.nio.file.StandardOpenOption.APPEND), 1 << 16)) {
                     body.write(out);
                 }
                 return;
+            }
+            // A link is followed, so the file it names gets the new content and the link stays.
+            // Each hop resolves the link's text against its folder's real path, as the system
+            // does (a ".." in it is then resolved by the system too, never as text).
+            for (int hops = 0; Files.isSymbolicLink(abs); hops++) {
+                if (hops == 40) {
+                    throw new BadInputException("cannot write " + target + ": a loop of links");
+                }
+                abs = abs.getParent().toRealPath().resolve(Files.readSymbolicLink(abs));
             }
             Path dir = abs.getParent();
             if (dir != null) {

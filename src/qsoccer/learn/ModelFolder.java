@@ -202,6 +202,9 @@ public final class ModelFolder {
         Properties p = new Properties();
         try {
             String text = Files.readString(manifest, StandardCharsets.UTF_8);
+            if (text.isEmpty()) {
+                throw new BadInputException(manifest + ": empty");
+            }
             if (!text.endsWith("\n")) {
                 throw new BadInputException(manifest + ": truncated (its last line has no line end)");
             }

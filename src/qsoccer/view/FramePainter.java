@@ -64,7 +64,7 @@ public final class FramePainter {
         boolean selected = o.selected() >= 0 && o.selected() < Match.PLAYERS;
         // With a player inspected, his own frame's zones: the encoder's view of the pitch for him.
         PitchPainter.paint(g, v, o.zones(), selected ? MatchInfo.side(o.selected()).attackSign() : 0);
-        if (o.selected() >= 0 && o.selected() < Match.PLAYERS) {
+        if (selected) {
             sensors(g, v, info, f, o.selected());
         }
         shadow(g, v, f);

@@ -57,11 +57,12 @@ public final class ViewerWindow {
     private Shown lastShown;
 
     /** What the window shows, to tell whether a timer tick must redraw. */
-    private record Shown(FrameSource source, double time, double edge, int selected, boolean zones, boolean help,
-                         double speed, boolean playing) {
+    private record Shown(FrameSource source, double time, double edge, boolean complete, int events, int selected,
+                         boolean zones, boolean help, double speed, boolean playing) {
         static Shown of(Playback p) {
-            return new Shown(p.source(), p.time(), p.source().lastTime(), p.selected(), p.zones(), p.help(),
-                    p.speed(), p.playing());
+            FrameSource s = p.source();
+            return new Shown(s, p.time(), s.lastTime(), s.complete(), s.eventCount(), p.selected(), p.zones(),
+                    p.help(), p.speed(), p.playing());
         }
     }
     private final Frame inspected = new Frame();

@@ -192,6 +192,8 @@ class ReplayCommandsTest {
         String same = dir.resolve("same.x").toString();
         MatchCommandTest.expectUserError(CliRunner.run("match", "--minutes", "0.1", "--trace", same, "--replay", same),
                 "--replay: " + same + " is also the --trace file");
+        MatchCommandTest.expectUserError(CliRunner.run("match", "--minutes", "0.1", "--home-sheet", same, "--trace", same),
+                "--trace: " + same + " is also the --home-sheet file");
         MatchCommandTest.expectUserError(CliRunner.run("watch", "--minutes", "zero"), "--minutes");
         MatchCommandTest.expectUserError(CliRunner.run("watch", "--home", "nonsense"), "--home");
     }

@@ -90,7 +90,10 @@ class ExperimentRunnerTest {
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().endsWith("results.csv:1: not the results header; delete the folder to start again"),
                 e.getMessage());
-        Files.write(results, List.of(lines.get(0), lines.get(3).replaceFirst(",1,", ",7,")));
+        String[] f = lines.get(3).split(",", -1);
+        assertEquals("proposed", f[0]);
+        f[2] = "7"; // block 7 of an experiment of 2 blocks
+        Files.write(results, List.of(lines.get(0), String.join(",", f)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment"), e.getMessage());
     }

@@ -58,18 +58,64 @@ class AtomicFilesTest {
     }
 
     @Test
-    void aDeviceIsWrittenThroughNotReplaced() {
-        Path nul = Path.of("/dev/null");
-        assumeTrue(Files.exists(nul) && !Files.isRegularFile(nul));
-        AtomicFiles.writeText(nul, w -> w.append("gone\n"));
-        assertFalse(Files.isRegularFile(nul), "/dev/null is still a device");
-        Path full = Path.of("/dev/full");
-        if (Files.isWritable(full) && !Files.isRegularFile(full)) {
-            BadInputException e = assertThrows(BadInputException.class,
-                    () -> AtomicFiles.writeBytes(full, out -> out.write(new byte[1 << 17])));
-            assertTrue(e.getMessage().startsWith("cannot write /dev/full: "), e.getMessage());
-            assertFalse(Files.isRegularFile(full));
+    void aRelativeLinkInALinkedFolderNamesTheFileTheSystemWould() throws IOException {
+        // w -> a/b, and w/x.txt -> ../real.txt: the system resolves it to a/real.txt, not to
+        // real.txt beside w, which a textual ".." would give.
+        Path b = Files.createDirectories(tmp.resolve("a/b"));
+        Path w = tmp.resolve("w");
+        try {
+            Files.createSymbolicLink(w, b);
+            Files.createSymbolicLink(b.resolve("x.txt"), Path.of("../real.txt"));
+        } catch (UnsupportedOperationException | IOException e) {
+            assumeTrue(false, "no symbolic links here");
         }
+        AtomicFiles.writeText(w.resolve("x.txt"), t -> t.append("via links\n"));
+        assertEquals("via links\n", Files.readString(tmp.resolve("a/real.txt")));
+        assertFalse(Files.exists(tmp.resolve("real.txt")));
+        assertTrue(Files.isSymbolicLink(b.resolve("x.txt")));
+    }
+
+    @Test
+    void aLinkToAFileNotYetThereCreatesItAndALoopIsRefused() throws IOException {
+        Path dangling = tmp.resolve("d.txt");
+        Path loop = tmp.resolve("la");
+        try {
+            Files.createSymbolicLink(dangling, Path.of("sub/new.txt"));
+            Files.createSymbolicLink(loop, Path.of("lb"));
+            Files.createSymbolicLink(tmp.resolve("lb"), Path.of("la"));
+        } catch (UnsupportedOperationException | IOException e) {
+            assumeTrue(false, "no symbolic links here");
+        }
+        AtomicFiles.writeText(dangling, w -> w.append("made\n"));
+        assertEquals("made\n", Files.readString(tmp.resolve("sub/new.txt")));
+        assertTrue(Files.isSymbolicLink(dangling));
+        BadInputException e = assertThrows(BadInputException.class, () -> AtomicFiles.writeText(loop, w -> w.append("x")));
+        assertEquals("cannot write " + loop + ": a loop of links", e.getMessage());
+        assertTrue(Files.isSymbolicLink(loop), "still a link");
+    }
+
+    @Test
+    void aFifoIsWrittenThroughNotReplaced() throws Exception {
+        Path fifo = tmp.resolve("pipe");
+        Process mk;
+        try {
+            mk = new ProcessBuilder("mkfifo", fifo.toString()).start();
+        } catch (IOException e) {
+            assumeTrue(false, "no mkfifo here");
+            return;
+        }
+        assumeTrue(mk.waitFor() == 0 && Files.exists(fifo), "mkfifo failed");
+        // A FIFO's writer waits for a reader: read it on another thread.
+        java.util.concurrent.CompletableFuture<String> read = java.util.concurrent.CompletableFuture.supplyAsync(() -> {
+            try {
+                return Files.readString(fifo);
+            } catch (IOException e) {
+                return "failed: " + e;
+            }
+        });
+        AtomicFiles.writeText(fifo, w -> w.append("through the pipe\n"));
+        assertEquals("through the pipe\n", read.get(10, java.util.concurrent.TimeUnit.SECONDS));
+        assertFalse(Files.isRegularFile(fifo), "still a FIFO");
     }
 
     @Test

@@ -185,7 +185,10 @@ class ModelFolderTest {
         ModelFolder.save(team(Variant.PROPOSED, 8), dir);
         Path manifest = dir.resolve(ModelFolder.MANIFEST);
         String text = Files.readString(manifest);
-        Files.writeString(manifest, text.substring(0, text.length() - 3));
+        // Only the last line end gone: every line still reads, but the file is not whole.
+        Files.writeString(manifest, text.substring(0, text.length() - 1));
         assertEquals(manifest + ": truncated (its last line has no line end)", refusal(dir));
+        Files.writeString(manifest, "");
+        assertEquals(manifest + ": empty", refusal(dir));
     }
 }
