@@ -90,19 +90,35 @@ public final class FramePainter {
 
     /** The player whose disc is under a pixel, or -1 (the nearest one when discs overlap). */
     public static int playerAt(Viewport v, Frame f, double px, double py) {
+        return playerAt(v, f, px, py, -1);
+    }
+
+    /**
+     * The player under a click, given who is selected now: the nearest disc under it, or, when
+     * the selected player is one of several discs under it, the next of them by distance, so
+     * that clicking again on a crowd goes through it.
+     */
+    public static int playerAt(Viewport v, Frame f, double px, double py, int selected) {
         double r = discPixels(v) + 3;
-        int best = -1;
-        double bestD = r * r;
+        java.util.List<double[]> under = new java.util.ArrayList<>();
         for (int i = 0; i < Match.PLAYERS; i++) {
             double dx = v.px(f.x[i]) - px;
             double dy = v.py(f.y[i]) - py;
             double d = dx * dx + dy * dy;
-            if (d <= bestD) {
-                bestD = d;
-                best = i;
+            if (d <= r * r) {
+                under.add(new double[] {d, i});
             }
         }
-        return best;
+        if (under.isEmpty()) {
+            return -1;
+        }
+        under.sort(java.util.Comparator.comparingDouble((double[] a) -> a[0]).thenComparingDouble(a -> a[1]));
+        for (int k = 0; k < under.size(); k++) {
+            if ((int) under.get(k)[1] == selected) {
+                return (int) under.get((k + 1) % under.size())[1];
+            }
+        }
+        return (int) under.get(0)[1];
     }
 
     /** The three view sectors (left 20-60 deg, centre +-20 deg, right) out to the view range, and the around-sense. */

@@ -18,7 +18,8 @@ public final class HelpText {
             "Z              zones of the 35-input encoder",
             "H              this help",
             "O              open another replay",
-            "Click          inspect a player (Esc: none)",
+            "Click          inspect a player (Esc: none);",
+            "               again on a crowd: the next one",
             "",
             "Timeline: click or drag to seek; marks are goals.");
 }

@@ -28,7 +28,7 @@ final class PitchPanel extends JComponent {
             @Override
             public void mousePressed(MouseEvent e) {
                 requestFocusInWindow();
-                int i = FramePainter.playerAt(viewport, frame, e.getX(), e.getY());
+                int i = FramePainter.playerAt(viewport, frame, e.getX(), e.getY(), playback.selected());
                 playback.select(i);
                 repaint();
             }

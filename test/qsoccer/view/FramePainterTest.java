@@ -115,6 +115,29 @@ class FramePainterTest {
     }
 
     @Test
+    void clickingAgainOnACrowdGoesThroughIt() {
+        Frame f = new Frame();
+        REPLAY.sample(25, f);
+        Viewport v = Viewport.fit(1000, 700);
+        // Three players stacked on one spot, one of them a hair nearer the click.
+        f.x[3] = 10.0;
+        f.y[3] = 5.0;
+        f.x[14] = 10.02;
+        f.y[14] = 5.0;
+        f.x[7] = 10.04;
+        f.y[7] = 5.0;
+        double px = v.px(10.0);
+        double py = v.py(5.0);
+        int first = FramePainter.playerAt(v, f, px, py, -1);
+        assertEquals(3, first, "the nearest first");
+        int second = FramePainter.playerAt(v, f, px, py, first);
+        int third = FramePainter.playerAt(v, f, px, py, second);
+        assertEquals(3, FramePainter.playerAt(v, f, px, py, third), "round the crowd and back");
+        assertEquals(java.util.Set.of(3, 7, 14), java.util.Set.of(first, second, third));
+        assertEquals(3, FramePainter.playerAt(v, f, px, py, 20), "another player selected: the nearest");
+    }
+
+    @Test
     void helpListsTheKeys() {
         String all = String.join("\n", HelpText.LINES);
         for (String k : List.of("Space", "Right / Left", "+ / -", "Home / End", "Z ", "H ")) {
