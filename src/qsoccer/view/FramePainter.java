@@ -72,6 +72,9 @@ public final class FramePainter {
             player(g, v, info, f, i, i == o.selected());
         }
         ball(g, v, f);
+        if (selected) {
+            sectorLabels(g, v, info, f, o.selected());
+        }
         strip(g, v, f);
         scoreboard(g, v, info, f, o.status());
         if (o.banner() != null) {
@@ -151,7 +154,19 @@ public final class FramePainter {
         g.setStroke(new BasicStroke(1.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {4f, 4f}, 0f));
         g.draw(PitchPainter.circle(v, x, y, Sensors.AROUND_RANGE));
         g.setStroke(old);
-        // Number the sectors as the inputs do: 1 left, 2 centre, 3 right.
+        g.setClip(clip);
+    }
+
+    /** The sectors' numbers as the inputs have them (1 left, 2 centre, 3 right), drawn over the players. */
+    private static void sectorLabels(Graphics2D g, Viewport v, MatchInfo info, Frame f, int i) {
+        double range = info.body(i).viewRange;
+        double h = Math.toDegrees(f.heading[i]);
+        double c = Math.toDegrees(Sensors.CENTRE_HALF_ANGLE);
+        double e = Math.toDegrees(Sensors.CONE_HALF_ANGLE);
+        double x = f.x[i];
+        double y = f.y[i];
+        java.awt.Shape clip = g.getClip();
+        g.clip(PitchPainter.rect(v, -Viewport.HALF_X, -Viewport.HALF_Y, Viewport.HALF_X, Viewport.HALF_Y));
         g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, (int) Math.max(10, Math.min(16, v.scale() * 1.4))));
         FontMetrics fm = g.getFontMetrics();
         double[] mid = {h + (c + e) / 2, h, h - (c + e) / 2};
