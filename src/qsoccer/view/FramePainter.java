@@ -65,7 +65,7 @@ public final class FramePainter {
         // With a player inspected, his own frame's zones: the encoder's view of the pitch for him.
         PitchPainter.paint(g, v, o.zones(), selected ? MatchInfo.side(o.selected()).attackSign() : 0);
         if (selected) {
-            sensors(g, v, info, f, o.selected());
+            sensors(g, v, info, f, o.selected(), false);
         }
         shadow(g, v, f);
         for (int i = 0; i < Match.PLAYERS; i++) {
@@ -73,7 +73,7 @@ public final class FramePainter {
         }
         ball(g, v, f);
         if (selected) {
-            sectorLabels(g, v, info, f, o.selected());
+            sensors(g, v, info, f, o.selected(), true);
         }
         strip(g, v, f);
         scoreboard(g, v, info, f, o.status());
@@ -124,8 +124,12 @@ public final class FramePainter {
         return (int) under.get(0)[1];
     }
 
-    /** The three view sectors (left 20-60 deg, centre +-20 deg, right) out to the view range, and the around-sense. */
-    private static void sensors(Graphics2D g, Viewport v, MatchInfo info, Frame f, int i) {
+    /**
+     * The three view sectors (left 20-60 deg, centre +-20 deg, right) out to the view range and the
+     * around-sense, or, with {@code labels}, the sectors' numbers as the inputs have them (1 left,
+     * 2 centre, 3 right), which are drawn after the players so that no disc hides them.
+     */
+    private static void sensors(Graphics2D g, Viewport v, MatchInfo info, Frame f, int i, boolean labels) {
         Player body = info.body(i);
         double range = body.viewRange;
         double h = Math.toDegrees(f.heading[i]);
@@ -136,37 +140,28 @@ public final class FramePainter {
         java.awt.Shape clip = g.getClip();
         // The sectors stop at the pitch's edge only on screen: sensing itself is not clipped.
         g.clip(PitchPainter.rect(v, -Viewport.HALF_X, -Viewport.HALF_Y, Viewport.HALF_X, Viewport.HALF_Y));
-        Arc2D left = arc(v, x, y, range, h + c, e - c);
-        Arc2D centre = arc(v, x, y, range, h - c, 2 * c);
-        Arc2D right = arc(v, x, y, range, h - e, e - c);
-        g.setColor(Palette.SENSOR_LEFT);
-        g.fill(left);
-        g.setColor(Palette.SENSOR_CENTRE);
-        g.fill(centre);
-        g.setColor(Palette.SENSOR_RIGHT);
-        g.fill(right);
-        Stroke old = g.getStroke();
-        g.setStroke(new BasicStroke(1.2f));
-        g.setColor(Palette.SENSOR_EDGE);
-        g.draw(left);
-        g.draw(centre);
-        g.draw(right);
-        g.setStroke(new BasicStroke(1.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {4f, 4f}, 0f));
-        g.draw(PitchPainter.circle(v, x, y, Sensors.AROUND_RANGE));
-        g.setStroke(old);
-        g.setClip(clip);
-    }
-
-    /** The sectors' numbers as the inputs have them (1 left, 2 centre, 3 right), drawn over the players. */
-    private static void sectorLabels(Graphics2D g, Viewport v, MatchInfo info, Frame f, int i) {
-        double range = info.body(i).viewRange;
-        double h = Math.toDegrees(f.heading[i]);
-        double c = Math.toDegrees(Sensors.CENTRE_HALF_ANGLE);
-        double e = Math.toDegrees(Sensors.CONE_HALF_ANGLE);
-        double x = f.x[i];
-        double y = f.y[i];
-        java.awt.Shape clip = g.getClip();
-        g.clip(PitchPainter.rect(v, -Viewport.HALF_X, -Viewport.HALF_Y, Viewport.HALF_X, Viewport.HALF_Y));
+        if (!labels) {
+            Arc2D left = arc(v, x, y, range, h + c, e - c);
+            Arc2D centre = arc(v, x, y, range, h - c, 2 * c);
+            Arc2D right = arc(v, x, y, range, h - e, e - c);
+            g.setColor(Palette.SENSOR_LEFT);
+            g.fill(left);
+            g.setColor(Palette.SENSOR_CENTRE);
+            g.fill(centre);
+            g.setColor(Palette.SENSOR_RIGHT);
+            g.fill(right);
+            Stroke old = g.getStroke();
+            g.setStroke(new BasicStroke(1.2f));
+            g.setColor(Palette.SENSOR_EDGE);
+            g.draw(left);
+            g.draw(centre);
+            g.draw(right);
+            g.setStroke(new BasicStroke(1.2f, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {4f, 4f}, 0f));
+            g.draw(PitchPainter.circle(v, x, y, Sensors.AROUND_RANGE));
+            g.setStroke(old);
+            g.setClip(clip);
+            return;
+        }
         g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, (int) Math.max(10, Math.min(16, v.scale() * 1.4))));
         FontMetrics fm = g.getFontMetrics();
         double[] mid = {h + (c + e) / 2, h, h - (c + e) / 2};
