@@ -1,5 +1,6 @@
 package qsoccer.cli;
 
+import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -9,6 +10,7 @@ import java.util.Map;
 import java.util.Set;
 
 import qsoccer.io.BadInputException;
+import qsoccer.match.Match;
 
 /**
  * A command's parsed options: {@code --name value} pairs, {@code --flag}s and positional words.
@@ -54,8 +56,12 @@ final class Options {
                     if (v == null) {
                         // A next word that is an option means this one's value was left out
                         // (no file, folder or number of ours starts with two dashes).
-                        if (i + 1 >= args.length || args[i + 1].startsWith("--")) {
+                        if (i + 1 >= args.length) {
                             throw new BadInputException("--" + name + " needs a value");
+                        }
+                        if (args[i + 1].startsWith("--")) {
+                            throw new BadInputException("--" + name + " needs a value (got the option " + args[i + 1]
+                                    + "; a value that starts with -- is written --" + name + "=VALUE)");
                         }
                         v = args[++i];
                     }
@@ -141,9 +147,9 @@ final class Options {
      */
     double minutes(double dflt) {
         double m = positive("minutes", dflt, 1000);
-        if (m * 60 < qsoccer.match.Match.DT) {
+        if (m * 60 < Match.DT) {
             throw new BadInputException("--minutes: must be at least one time step of the match ("
-                    + qsoccer.match.Match.DT + " s), got " + values.get("minutes"));
+                    + Match.DT + " s), got " + values.get("minutes"));
         }
         return m;
     }
@@ -176,7 +182,7 @@ final class Options {
         if (!same && Files.exists(out) && Files.exists(other)) {
             try {
                 same = Files.isSameFile(out, other);
-            } catch (java.io.IOException e) {
+            } catch (IOException e) {
                 // Not comparable here: the writer reports any real problem.
             }
         }

@@ -1,6 +1,9 @@
 package qsoccer.cli;
 
+import java.io.IOException;
 import java.io.PrintStream;
+import java.nio.file.Files;
+import java.nio.file.Path;
 
 /**
  * A progress line on stderr for long work, redrawn in place; silent under {@code --quiet} or when
@@ -23,11 +26,11 @@ final class Progress {
      * {@link System#console()} (stdin and stdout a terminal) stands in for it.
      */
     private static boolean stderrIsTerminal() {
-        java.nio.file.Path fd = java.nio.file.Path.of("/proc/self/fd/2");
+        Path fd = Path.of("/proc/self/fd/2");
         try {
-            String target = java.nio.file.Files.readSymbolicLink(fd).toString();
+            String target = Files.readSymbolicLink(fd).toString();
             return target.startsWith("/dev/pts/") || target.startsWith("/dev/tty");
-        } catch (java.io.IOException | UnsupportedOperationException | SecurityException e) {
+        } catch (IOException | UnsupportedOperationException | SecurityException e) {
             return System.console() != null;
         }
     }
