@@ -246,9 +246,9 @@ public final class ViewerWindow {
         // Paused on a finished recording nothing changes: repainting 60 times a second anyway
         // would keep a core busy for a still picture. Only a change (play, a key, a click, a
         // live match's new frames) is drawn.
-        Shown now2 = Shown.of(playback);
-        if (!now2.equals(lastShown)) {
-            lastShown = now2;
+        Shown shown = Shown.of(playback);
+        if (!shown.equals(lastShown)) {
+            lastShown = shown;
             refresh();
         }
         if (!failureShown && playback.source() instanceof LiveMatch live && live.failure() != null) {
