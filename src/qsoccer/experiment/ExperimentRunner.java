@@ -150,7 +150,7 @@ public final class ExperimentRunner {
 
     /** Whether a row read back names a team, seed and block this experiment has. */
     private boolean belongs(ResultRow row) {
-        boolean reference = row.variant().equals("rule") || row.variant().equals("random");
+        boolean reference = Lineups.isWord(row.variant());
         boolean variant = config.variants().stream().anyMatch(v -> v.name().equals(row.variant()));
         if (row.seed() < 1 || row.seed() > config.seeds()) {
             return false;

@@ -6,6 +6,7 @@ import java.util.List;
 import java.util.Locale;
 
 import qsoccer.io.AtomicFiles;
+import qsoccer.policy.Lineups;
 
 /**
  * The experiment's summary table (summary.md and the final table on stdout): per variant at the
@@ -103,7 +104,7 @@ public final class Summary {
 
     /** A learner team's knowledge; the reference teams learn nothing and have none ("-"). */
     private static String knowledge(Line l, String format) {
-        return l.variant().equals("rule") || l.variant().equals("random") ? "-"
+        return Lineups.isWord(l.variant()) ? "-"
                 : String.format(Locale.ROOT, format, l.knowledge());
     }
 

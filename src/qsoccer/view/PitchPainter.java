@@ -142,13 +142,19 @@ public final class PitchPainter {
             g.fill(rect(v, Math.min(from, s * hx), in, Math.max(from, s * hx), hy));
             g.fill(rect(v, Math.min(from, s * hx), -hy, Math.max(from, s * hx), -in));
         }
-        for (int s = -1; s <= 1; s += 2) {
+        Rectangle2D[] longShot = new Rectangle2D[2];
+        Rectangle2D[] penalty = new Rectangle2D[2];
+        for (int k = 0; k < 2; k++) {
+            int s = 2 * k - 1;
             double a = s * (hx - Zones.PENALTY_DEPTH);
             double b = s * (hx - Zones.LONG_SHOT_FAR);
+            longShot[k] = rect(v, Math.min(a, b), -Zones.PENALTY_HALF_WIDTH, Math.max(a, b), Zones.PENALTY_HALF_WIDTH);
+            penalty[k] = rect(v, Math.min(a, s * hx), -Zones.PENALTY_HALF_WIDTH, Math.max(a, s * hx),
+                    Zones.PENALTY_HALF_WIDTH);
             g.setColor(Palette.ZONE_LONG_SHOT);
-            g.fill(rect(v, Math.min(a, b), -Zones.PENALTY_HALF_WIDTH, Math.max(a, b), Zones.PENALTY_HALF_WIDTH));
+            g.fill(longShot[k]);
             g.setColor(Palette.ZONE_PENALTY);
-            g.fill(rect(v, Math.min(a, s * hx), -Zones.PENALTY_HALF_WIDTH, Math.max(a, s * hx), Zones.PENALTY_HALF_WIDTH));
+            g.fill(penalty[k]);
         }
         g.setColor(Palette.ZONE_CENTRE);
         g.fill(rect(v, -hx, -Zones.CENTRE_HALF_WIDTH, hx, Zones.CENTRE_HALF_WIDTH));
@@ -156,13 +162,11 @@ public final class PitchPainter {
         // Where areas overlap their tints blend into colours of no legend entry: an outline in
         // each area's own colour keeps the penalty and long-shot areas readable.
         g.setStroke(new BasicStroke((float) Math.max(1.5, v.len(0.25))));
-        for (int s = -1; s <= 1; s += 2) {
-            double a = s * (hx - Zones.PENALTY_DEPTH);
-            double b = s * (hx - Zones.LONG_SHOT_FAR);
+        for (int k = 0; k < 2; k++) {
             g.setColor(opaque(Palette.ZONE_LONG_SHOT));
-            g.draw(rect(v, Math.min(a, b), -Zones.PENALTY_HALF_WIDTH, Math.max(a, b), Zones.PENALTY_HALF_WIDTH));
+            g.draw(longShot[k]);
             g.setColor(opaque(Palette.ZONE_PENALTY));
-            g.draw(rect(v, Math.min(a, s * hx), -Zones.PENALTY_HALF_WIDTH, Math.max(a, s * hx), Zones.PENALTY_HALF_WIDTH));
+            g.draw(penalty[k]);
         }
         float w = (float) Math.max(1.0, v.len(0.15));
         g.setStroke(new BasicStroke(w, BasicStroke.CAP_BUTT, BasicStroke.JOIN_MITER, 10f, new float[] {4 * w, 3 * w}, 0f));
