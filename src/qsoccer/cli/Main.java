@@ -67,6 +67,7 @@ public final class Main {
             out.printf("  %-11s %s%n", c.name(), c.summary());
         }
         out.println();
-        out.println("Each command takes --help.");
+        out.println("Each command takes --help, and --quiet: no progress line on stderr (train and");
+        out.println("experiment show one while stderr is a terminal; the others have none).");
     }
 }

@@ -4,6 +4,10 @@ import java.awt.BorderLayout;
 import java.awt.Dimension;
 import java.awt.FlowLayout;
 import java.awt.event.ActionEvent;
+import java.awt.event.ComponentAdapter;
+import java.awt.event.ComponentEvent;
+import java.awt.event.MouseAdapter;
+import java.awt.event.MouseEvent;
 import java.awt.event.WindowAdapter;
 import java.awt.event.WindowEvent;
 import java.io.File;
@@ -24,11 +28,13 @@ import javax.swing.JLabel;
 import javax.swing.JOptionPane;
 import javax.swing.JPanel;
 import javax.swing.JScrollPane;
+import javax.swing.JSplitPane;
 import javax.swing.JToggleButton;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import javax.swing.filechooser.FileNameExtensionFilter;
+import javax.swing.plaf.basic.BasicSplitPaneUI;
 
 import qsoccer.replay.DecisionRecord;
 import qsoccer.replay.Frame;
@@ -68,6 +74,7 @@ public final class ViewerWindow {
     private final Frame inspected = new Frame();
     private final List<Runnable> closeHooks = new ArrayList<>();
     private String inspectorHtml = "";
+    private int inspectorWidth = 330;
     private int inspectedPlayer = -1;
     private long lastNanos;
     private boolean failureShown;
@@ -84,15 +91,43 @@ public final class ViewerWindow {
         inspector.putClientProperty(JEditorPane.HONOR_DISPLAY_PROPERTIES, Boolean.TRUE);
         JScrollPane side = new JScrollPane(inspector);
         side.setPreferredSize(new Dimension(330, 600));
+        side.setMinimumSize(new Dimension(120, 100));
         side.setBorder(BorderFactory.createEmptyBorder());
+        // A divider the user can drag: in a small window the inspector gives up width to the
+        // pitch; a larger window's extra width goes to the pitch.
+        pitch.setMinimumSize(new Dimension(200, 150));
+        JSplitPane split = new JSplitPane(JSplitPane.HORIZONTAL_SPLIT, true, pitch, side);
+        split.setResizeWeight(1.0);
+        split.setBorder(BorderFactory.createEmptyBorder());
+        split.setOneTouchExpandable(true);
+        // The split pane binds the arrow keys, Home and End to its divider; they step the replay.
+        split.setInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT, new InputMap());
+        split.setInputMap(JComponent.WHEN_FOCUSED, new InputMap());
+        // The inspector keeps the width the user gave it (330 px at first), but never more than
+        // 40 % of the window: a small window shrinks both instead of only the pitch.
+        split.addComponentListener(new ComponentAdapter() {
+            @Override
+            public void componentResized(ComponentEvent e) {
+                fitDivider(split);
+            }
+        });
+        if (split.getUI() instanceof BasicSplitPaneUI ui) {
+            // Only the user's own drags (and the one-touch arrows) set the width to keep.
+            ui.getDivider().addMouseListener(new MouseAdapter() {
+                @Override
+                public void mouseReleased(MouseEvent e) {
+                    SwingUtilities.invokeLater(() -> inspectorWidth = Math.max(0,
+                            split.getWidth() - split.getDividerSize() - split.getDividerLocation()));
+                }
+            });
+        }
 
         JPanel south = new JPanel(new BorderLayout());
         south.add(timeline, BorderLayout.NORTH);
         south.add(controls(), BorderLayout.CENTER);
 
         frame.getContentPane().setBackground(Palette.BACKGROUND);
-        frame.add(pitch, BorderLayout.CENTER);
-        frame.add(side, BorderLayout.EAST);
+        frame.add(split, BorderLayout.CENTER);
         frame.add(south, BorderLayout.SOUTH);
         bindKeys(frame.getRootPane());
         frame.pack();
@@ -138,6 +173,12 @@ public final class ViewerWindow {
     /** The component that draws the pitch. */
     public JComponent pitch() {
         return pitch;
+    }
+
+    private void fitDivider(JSplitPane split) {
+        int w = split.getWidth() - split.getDividerSize();
+        int inspectorPx = Math.min(inspectorWidth, (int) (0.4 * w));
+        split.setDividerLocation(Math.max(0, w - inspectorPx));
     }
 
     /** The inspector's current HTML. */
