@@ -21,6 +21,10 @@ package qsoccer.knowledge;
  * decisions are dropped unrewarded, as are decisions still pending when the match ends: a
  * decision is knowledge only once a reward reached it.
  *
+ * <p>The SPEC's wording reads as {@code r + gamma maxQ(s')} for the rewarded decision too and as
+ * the whole chain; both were built as worded and learned worse (measured in the README's
+ * Learning section), so the reward ends its episode and the cap stays.
+ *
  * <p>Recording allocates nothing (a ring buffer); a reward allocates nothing once the table has
  * seen the pairs.
  */
