@@ -30,7 +30,8 @@ final class TrainCommand implements Command {
     @Override
     public String help() {
         return """
-            usage: train --variant V --model DIR [--matches N] [--seed N] [--minutes M] [--quiet]
+            usage: train --variant V --model DIR [--matches N] [--seed N] [--minutes M]
+                         [--threads N] [--quiet]
 
             Trains 10 learners (the keeper plays by the rules) against the rule-based
             team, learning as they play, and writes the model folder DIR
@@ -43,12 +44,15 @@ final class TrainCommand implements Command {
               --matches N   training matches (default 30)
               --seed N      the run's seed (default 1)
               --minutes M   simulated minutes per match (default 10)
+              --threads N   networks retrained at once between matches (default: all
+                            cores); the model does not depend on it
             """;
     }
 
     @Override
     public int run(String[] args, PrintStream out, PrintStream err) {
-        Options o = Options.parse(name(), args, Set.of("variant", "model", "matches", "seed", "minutes"), Set.of("quiet"));
+        Options o = Options.parse(name(), args, Set.of("variant", "model", "matches", "seed", "minutes", "threads"),
+                Set.of("quiet"));
         o.noPositional();
         if (!o.has("variant")) {
             throw new BadInputException("--variant is required (see train --help)");
@@ -87,6 +91,8 @@ final class TrainCommand implements Command {
         } else {
             team = new LearningTeam(variant, home, seed);
         }
+        int threads = (int) o.integer("threads", Runtime.getRuntime().availableProcessors(), 1, 1024);
+        team.retrainThreads(threads);
         Progress progress = new Progress(err, o.flag("quiet"));
         int gf = 0;
         int ga = 0;
@@ -116,9 +122,11 @@ final class TrainCommand implements Command {
                 out.printf(Locale.ROOT, "network: mae %.4f, agreement %.4f%n", team.mae(), team.agreement());
             }
         }
+        // Filter and network times are work, added over the threads that retrain at once.
         out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s,"
-                + " filter %.1f s, network %.1f s)%n", simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9,
-                team.filterNanos() / 1e9, team.networkNanos() / 1e9);
+                + " filter %.1f s, network %.1f s%s)%n", simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9,
+                team.filterNanos() / 1e9, team.networkNanos() / 1e9,
+                threads > 1 && variant.network() ? ", of work on up to " + threads + " threads" : "");
         out.println("model written to " + dir);
         return 0;
     }

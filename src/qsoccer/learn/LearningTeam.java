@@ -3,6 +3,10 @@ package qsoccer.learn;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
+import java.util.concurrent.ExecutionException;
+import java.util.concurrent.ExecutorService;
+import java.util.concurrent.Executors;
+import java.util.concurrent.Future;
 
 import qsoccer.action.Action;
 import qsoccer.knowledge.QTable;
@@ -56,6 +60,7 @@ public final class LearningTeam {
     private long transferNanos;
     private long filterNanos;
     private long networkNanos;
+    private int retrainThreads = 1;
     // The team's union of data is costly to count over 100,000+ entries and changes only
     // between matches: counted once, then kept until the next match's learning.
     private int countedKnowledge = -1;
@@ -217,45 +222,104 @@ public final class LearningTeam {
         base.clearChanged();
     }
 
+    /**
+     * Lets the networks of a retraining train on up to {@code n} threads at once (default 1). Each
+     * network draws from its own seeded stream and reads only its own learner's data, so the
+     * result is the same on any number; only the wall-clock time changes. An experiment leaves
+     * it at 1, since it already runs a job per core.
+     */
+    public void retrainThreads(int n) {
+        if (n < 1) {
+            throw new IllegalArgumentException("threads " + n + " is not positive");
+        }
+        retrainThreads = n;
+    }
+
     private void retrainNetworks() {
         trained.clear();
         metricsStale = true;
-        List<Learner> done = new ArrayList<>();
-        for (Learner l : learners) {
-            Learner twin = null;
+        // With transfer, same-role learners hold the same merged data: the first of each role
+        // trains, and the others get a copy of his network.
+        List<Learner> own = new ArrayList<>();
+        Learner[] twinOf = new Learner[learners.size()];
+        for (int i = 0; i < learners.size(); i++) {
+            Learner l = learners.get(i);
             if (variant.transfer()) {
-                // Same-role learners hold the same merged data: train once, copy to the others.
-                for (Learner d : done) {
+                for (Learner d : own) {
                     if (d.role == l.role) {
-                        twin = d;
+                        twinOf[i] = d;
                     }
                 }
             }
-            if (twin != null) {
-                l.network = twin.network == null ? null : twin.network.copy();
-                done.add(l);
-                continue;
+            if (twinOf[i] == null) {
+                own.add(l);
             }
-            long t0 = System.nanoTime();
-            TrainingSet set = TrainingSet.build(l.table);
-            long t1 = System.nanoTime();
-            filterNanos += t1 - t0;
-            done.add(l);
-            if (set.size() == 0) {
-                continue;
-            }
-            if (l.network == null) {
-                l.network = new Network(Inputs.COUNT, HIDDEN, Action.COUNT,
-                        new SplittableRandom(Seeds.derive(seed, Seeds.of("network-init"), l.slot)));
-            }
-            Examples ex = new Examples(set);
-            SplittableRandom rng = new SplittableRandom(Seeds.derive(seed, Seeds.of("network-train"),
-                    matchesTrained, l.slot));
-            Trainer.defaults().trainSampled(l.network, ex.inputs, ex.targets, ex.masks, set.stateVisits(),
-                    RETRAIN_STEPS, rng);
-            networkNanos += System.nanoTime() - t1;
-            trained.add(new Trained(l.network, ex));
         }
+        Retrained[] results = new Retrained[own.size()];
+        int threads = Math.min(retrainThreads, own.size());
+        if (threads <= 1) {
+            for (int k = 0; k < own.size(); k++) {
+                results[k] = retrain(own.get(k));
+            }
+        } else {
+            ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
+                Thread t = new Thread(r, "qsoccer-retrain");
+                t.setDaemon(true);
+                return t;
+            });
+            try {
+                List<Future<Retrained>> futures = new ArrayList<>();
+                for (Learner l : own) {
+                    futures.add(pool.submit(() -> retrain(l)));
+                }
+                for (int k = 0; k < own.size(); k++) {
+                    results[k] = futures.get(k).get();
+                }
+            } catch (InterruptedException e) {
+                Thread.currentThread().interrupt();
+                throw new IllegalStateException("interrupted while retraining", e);
+            } catch (ExecutionException e) {
+                throw e.getCause() instanceof RuntimeException re ? re : new IllegalStateException(e.getCause());
+            } finally {
+                pool.shutdownNow();
+            }
+        }
+        for (Retrained r : results) {
+            filterNanos += r.filterNanos();
+            networkNanos += r.networkNanos();
+            if (r.examples() != null) {
+                trained.add(new Trained(r.learner().network, r.examples()));
+            }
+        }
+        for (int i = 0; i < learners.size(); i++) {
+            Learner twin = twinOf[i];
+            if (twin != null) {
+                learners.get(i).network = twin.network == null ? null : twin.network.copy();
+            }
+        }
+    }
+
+    /** What retraining one learner's network did: its examples (null if none) and its times. */
+    private record Retrained(Learner learner, Examples examples, long filterNanos, long networkNanos) {}
+
+    /** Filters one learner's data into a training set and retrains his network on it. */
+    private Retrained retrain(Learner l) {
+        long t0 = System.nanoTime();
+        TrainingSet set = TrainingSet.build(l.table);
+        long t1 = System.nanoTime();
+        if (set.size() == 0) {
+            return new Retrained(l, null, t1 - t0, 0);
+        }
+        if (l.network == null) {
+            l.network = new Network(Inputs.COUNT, HIDDEN, Action.COUNT,
+                    new SplittableRandom(Seeds.derive(seed, Seeds.of("network-init"), l.slot)));
+        }
+        Examples ex = new Examples(set);
+        SplittableRandom rng = new SplittableRandom(Seeds.derive(seed, Seeds.of("network-train"),
+                matchesTrained, l.slot));
+        Trainer.defaults().trainSampled(l.network, ex.inputs, ex.targets, ex.masks, set.stateVisits(),
+                RETRAIN_STEPS, rng);
+        return new Retrained(l, ex, t1 - t0, System.nanoTime() - t1);
     }
 
     /** A network of the last retraining and the set it was trained on. */
@@ -310,12 +374,12 @@ public final class LearningTeam {
         return transferNanos;
     }
 
-    /** Wall time spent filtering training sets, in this process. */
+    /** Time spent filtering training sets, in this process (added over retraining threads). */
     public long filterNanos() {
         return filterNanos;
     }
 
-    /** Wall time spent on the networks' back-propagation, in this process. */
+    /** Time spent on the networks' back-propagation, in this process (added over retraining threads). */
     public long networkNanos() {
         return networkNanos;
     }

@@ -132,4 +132,31 @@ class LearningTeamTest {
             assertTrue(l.network().sameWeights(back.learner(l.slot).network()));
         }
     }
+
+    @Test
+    void retrainingOnTwoThreadsGivesTheSameModelAsOnOne() throws Exception {
+        // Without transfer every learner has his own network: ten retrain at once on two threads.
+        for (Variant v : new Variant[] {Variant.PROPOSED, Variant.parse("decompose+network")}) {
+            Path[] dirs = new Path[2];
+            for (int threads = 1; threads <= 2; threads++) {
+                LearningTeam team = new LearningTeam(v, TeamSheet.defaultHome(), 3);
+                team.retrainThreads(threads);
+                for (int m = 0; m < 2; m++) {
+                    TrainingRun.trainOne(team, TeamSheet.defaultAway(), 40 + m, 1.5);
+                }
+                dirs[threads - 1] = tmp.resolve(v.name() + "-" + threads);
+                ModelFolder.save(team, dirs[threads - 1]);
+            }
+            try (java.util.stream.Stream<Path> files = java.nio.file.Files.list(dirs[0])) {
+                int networks = 0;
+                for (Path f : (Iterable<Path>) files::iterator) {
+                    String name = f.getFileName().toString();
+                    networks += name.startsWith("network-") ? 1 : 0;
+                    assertTrue(java.util.Arrays.equals(java.nio.file.Files.readAllBytes(f),
+                            java.nio.file.Files.readAllBytes(dirs[1].resolve(name))), v.name() + ": " + name + " differs");
+                }
+                assertEquals(10, networks, v.name() + ": every learner has a trained network");
+            }
+        }
+    }
 }
