@@ -74,7 +74,9 @@ public final class ViewerWindow {
     private final Frame inspected = new Frame();
     private final List<Runnable> closeHooks = new ArrayList<>();
     private String inspectorHtml = "";
-    private int inspectorWidth = 330;
+    /** The inspector's width at first, in pixels. */
+    private static final int INSPECTOR_WIDTH = 330;
+    private int inspectorWidth = INSPECTOR_WIDTH;
     private int inspectedPlayer = -1;
     private long lastNanos;
     private boolean failureShown;
@@ -90,7 +92,7 @@ public final class ViewerWindow {
         inspector.setFocusable(false);
         inspector.putClientProperty(JEditorPane.HONOR_DISPLAY_PROPERTIES, Boolean.TRUE);
         JScrollPane side = new JScrollPane(inspector);
-        side.setPreferredSize(new Dimension(330, 600));
+        side.setPreferredSize(new Dimension(INSPECTOR_WIDTH, 600));
         side.setMinimumSize(new Dimension(120, 100));
         side.setBorder(BorderFactory.createEmptyBorder());
         // A divider the user can drag: in a small window the inspector gives up width to the
@@ -103,7 +105,7 @@ public final class ViewerWindow {
         // The split pane binds the arrow keys, Home and End to its divider; they step the replay.
         split.setInputMap(JComponent.WHEN_ANCESTOR_OF_FOCUSED_COMPONENT, new InputMap());
         split.setInputMap(JComponent.WHEN_FOCUSED, new InputMap());
-        // The inspector keeps the width the user gave it (330 px at first), but never more than
+        // The inspector keeps the width the user gave it (INSPECTOR_WIDTH at first), but never more than
         // 40 % of the window: a small window shrinks both instead of only the pitch.
         split.addComponentListener(new ComponentAdapter() {
             @Override
