@@ -25,9 +25,15 @@ public final class Main {
 
     /** Runs a command line; returns the exit code (0 ok, 2 user error, 1 internal error). */
     public static int run(String[] args, PrintStream out, PrintStream err) {
-        if (args.length == 0 || args[0].equals("--help") || args[0].equals("-h") || args[0].equals("help")) {
+        if (args.length == 0) {
+            // A user error like any other: one line on stderr (--help prints the list on stdout).
+            err.println("qsoccer: no command given; commands: " + String.join(", ", names())
+                    + " (see qsoccer --help)");
+            return 2;
+        }
+        if (args[0].equals("--help") || args[0].equals("-h") || args[0].equals("help")) {
             usage(out);
-            return args.length == 0 ? 2 : 0;
+            return 0;
         }
         Command cmd = null;
         for (Command c : commands()) {
@@ -42,6 +48,8 @@ public final class Main {
         String[] rest = Arrays.copyOfRange(args, 1, args.length);
         if (Arrays.asList(rest).contains("--help") || Arrays.asList(rest).contains("-h")) {
             out.print(cmd.help());
+            out.println();
+            out.println(QUIET_NOTE);
             return 0;
         }
         try {
@@ -59,6 +67,13 @@ public final class Main {
         }
     }
 
+    private static final String QUIET_NOTE = "Every command also takes --quiet: no progress line on stderr (train and\n"
+            + "experiment show one while stderr is a terminal; the others have none).";
+
+    private static List<String> names() {
+        return commands().stream().map(Command::name).toList();
+    }
+
     private static void usage(PrintStream out) {
         out.println("usage: java -jar qsoccer.jar <command> [options]");
         out.println();
@@ -67,7 +82,7 @@ public final class Main {
             out.printf("  %-11s %s%n", c.name(), c.summary());
         }
         out.println();
-        out.println("Each command takes --help, and --quiet: no progress line on stderr (train and");
-        out.println("experiment show one while stderr is a terminal; the others have none).");
+        out.println("Each command takes --help.");
+        out.println(QUIET_NOTE);
     }
 }

@@ -9,6 +9,7 @@ import java.util.List;
 import java.util.Map;
 import java.util.Set;
 
+import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
 import qsoccer.match.Match;
 
@@ -154,7 +155,10 @@ final class Options {
         return m;
     }
 
-    /** An output file path whose folder exists or can be made, and which is not a folder itself. */
+    /**
+     * An output file path which is not a folder and can be written (checked now, so that a long
+     * command does not find out at its end); missing folders on the way are made when it is written.
+     */
     Path outputFile(String name) {
         String v = values.get(name);
         if (v == null) {
@@ -166,6 +170,11 @@ final class Options {
         Path p = Path.of(v);
         if (Files.isDirectory(p)) {
             throw new BadInputException("--" + name + ": " + v + " is a folder, expected a file");
+        }
+        try {
+            AtomicFiles.checkWritable(p);
+        } catch (BadInputException e) {
+            throw new BadInputException("--" + name + ": " + e.getMessage());
         }
         return p;
     }

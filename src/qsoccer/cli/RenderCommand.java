@@ -51,6 +51,8 @@ final class RenderCommand implements Command {
             System.setProperty("java.awt.headless", "true");
         }
         Options o = Options.parse(name(), args, Set.of("at", "out", "width", "height", "player"), Set.of("zones", "quiet"));
+        // The replay first: without it the other options have nothing to refer to.
+        ReplayFiles.requireOne(o, name());
         if (!o.has("at")) {
             throw new BadInputException("--at SECONDS is required");
         }
@@ -67,9 +69,7 @@ final class RenderCommand implements Command {
         } catch (NumberFormatException e) {
             throw new BadInputException("--at: expected seconds, got \"" + atText + "\"");
         }
-        if (!o.positional().isEmpty()) {
-            Options.notSameFile("out", png, "the replay being read", Path.of(o.positional().get(0)));
-        }
+        Options.notSameFile("out", png, "the replay being read", Path.of(o.positional().get(0)));
         Replay r = ReplayFiles.positional(o, name());
         if (!(at >= r.firstTime() && at <= r.lastTime())) {
             throw new BadInputException(String.format(Locale.ROOT, "--at: %s s is outside the match (%.1f to %.1f s)",

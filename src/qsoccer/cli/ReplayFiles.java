@@ -14,6 +14,12 @@ final class ReplayFiles {
 
     /** Loads the single positional {@code F.qsr} of a command. */
     static Replay positional(Options o, String command) {
+        requireOne(o, command);
+        return ReplayReader.read(Path.of(o.positional().get(0)));
+    }
+
+    /** Refuses a command line without exactly one positional replay file, before other checks. */
+    static void requireOne(Options o, String command) {
         if (o.positional().isEmpty()) {
             throw new BadInputException("which replay? (usage: " + command + " F.qsr ...)");
         }
@@ -21,7 +27,6 @@ final class ReplayFiles {
             throw new BadInputException("unexpected argument \"" + o.positional().get(1)
                     + "\" (see " + command + " --help)");
         }
-        return ReplayReader.read(Path.of(o.positional().get(0)));
     }
 
     /** The player index of a label like {@code home-7}, as export writes it. */

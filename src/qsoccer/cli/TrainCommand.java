@@ -6,6 +6,7 @@ import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Set;
 
+import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
 import qsoccer.io.Folders;
 import qsoccer.learn.LearningTeam;
@@ -72,6 +73,12 @@ final class TrainCommand implements Command {
         Path dir = o.folder("model", "");
         if (Files.exists(dir) && !Files.isDirectory(dir)) {
             throw new BadInputException("--model: " + dir + " is a file, expected a folder");
+        }
+        try {
+            // Before training, not after it: a folder that cannot be written would lose the run.
+            AtomicFiles.checkWritable(dir.resolve(ModelFolder.MANIFEST));
+        } catch (BadInputException e) {
+            throw new BadInputException("--model: " + e.getMessage());
         }
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();

@@ -105,6 +105,41 @@ public final class AtomicFiles {
         }
     }
 
+    /**
+     * Refuses at once, before any long work, a target that {@link #writeBytes} would only fail on
+     * at the end: the nearest folder of it that exists must be a folder this process may write
+     * in (the missing folders below it are made when the file is written). Devices and pipes,
+     * written straight through, are not checked here.
+     */
+    public static void checkWritable(Path target) {
+        Path abs = target.toAbsolutePath();
+        if (abs.startsWith("/dev") || abs.startsWith("/proc")
+                || (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs))) {
+            return;
+        }
+        if (Files.exists(abs)) {
+            try {
+                // The file a link names is the one replaced, in its own folder.
+                abs = abs.toRealPath();
+            } catch (IOException e) {
+                return;
+            }
+        }
+        Path dir = abs.getParent();
+        while (dir != null && !Files.exists(dir)) {
+            dir = dir.getParent();
+        }
+        if (dir == null) {
+            return;
+        }
+        if (!Files.isDirectory(dir)) {
+            throw new BadInputException("cannot write " + target + ": " + dir + " is a file, not a folder");
+        }
+        if (!Files.isWritable(dir)) {
+            throw new BadInputException("cannot write " + target + ": permission denied");
+        }
+    }
+
     /** A short human description of an I/O failure. */
     public static String describe(IOException e) {
         if (e instanceof java.nio.file.NoSuchFileException) {

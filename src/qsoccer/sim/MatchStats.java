@@ -65,7 +65,10 @@ public final class MatchStats implements MatchListener {
         return onTarget[s.ordinal()];
     }
 
-    /** Shots the side's keeper caught or parried (on target or not). */
+    /**
+     * The other side's shots that this side's keeper caught or parried, on target or not (a stop
+     * of a shot going wide counts too, so this can exceed the other side's shots on target).
+     */
     public int keeperStops(Side s) {
         return saves[s.ordinal()];
     }

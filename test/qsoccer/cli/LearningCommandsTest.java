@@ -62,6 +62,15 @@ class LearningCommandsTest {
     }
 
     @Test
+    void trainRefusesAModelFolderItCouldNotWriteBeforeTraining() throws IOException {
+        Path file = Files.writeString(tmp.resolve("plain.txt"), "x\n");
+        long t0 = System.nanoTime();
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "proposed", "--matches", "30",
+                "--model", file.resolve("m").toString()), "--model: cannot write");
+        assertTrue(System.nanoTime() - t0 < 1_000_000_000L, "refused before 30 matches of training");
+    }
+
+    @Test
     void trainRefusesAFolderOfOtherFiles() throws IOException {
         Path sheets = Files.createDirectories(tmp.resolve("sheets"));
         Files.writeString(sheets.resolve("home.csv"), "keep me\n");

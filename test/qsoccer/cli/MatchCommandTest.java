@@ -115,6 +115,19 @@ class MatchCommandTest {
         return p;
     }
 
+    @Test
+    void anOutputThatCannotBeWrittenIsRefusedBeforeTheMatch() throws IOException {
+        Path file = Files.writeString(tmp.resolve("plain.txt"), "x\n");
+        long t0 = System.nanoTime();
+        // A 90-minute match takes seconds; the refusal must come before it is played.
+        expectUserError(CliRunner.run("match", "--minutes", "90", "--trace", file.resolve("t.csv").toString()),
+                "--trace: cannot write");
+        expectUserError(CliRunner.run("match", "--minutes", "90", "--replay", file.resolve("sub/r.qsr").toString()),
+                "is a file, not a folder");
+        assertTrue(System.nanoTime() - t0 < 1_000_000_000L, "refused at once");
+        assertFalse(Files.exists(tmp.resolve("plain.txt/sub")));
+    }
+
     static void expectUserError(CliRunner r, String mention) {
         assertEquals(2, r.code, "exit code; stderr: " + r.err);
         assertTrue(r.oneErrorLine(), "one line on stderr: [" + r.err + "]");

@@ -214,4 +214,29 @@ class ReplayCommandsTest {
         }
         assertTrue(CliRunner.run("match", "--help").out.contains("--replay F.qsr"));
     }
+
+    @Test
+    void everyCommandsHelpMentionsQuiet() {
+        for (Command c : Main.commands()) {
+            CliRunner r = CliRunner.run(c.name(), "--help");
+            assertEquals(0, r.code);
+            assertTrue(r.out.contains("--quiet"), c.name() + ": " + r.out);
+        }
+    }
+
+    @Test
+    void noCommandIsAUserErrorThatNamesTheCommands() {
+        CliRunner r = CliRunner.run();
+        MatchCommandTest.expectUserError(r, "no command");
+        for (Command c : Main.commands()) {
+            assertTrue(r.err.contains(c.name()), r.err);
+        }
+        assertEquals("", r.out);
+    }
+
+    @Test
+    void renderWithoutAReplayAsksForItFirst() {
+        MatchCommandTest.expectUserError(CliRunner.run("render"), "which replay?");
+        MatchCommandTest.expectUserError(CliRunner.run("render", "--at", "3"), "which replay?");
+    }
 }

@@ -119,6 +119,30 @@ class AtomicFilesTest {
     }
 
     @Test
+    void aTargetIsCheckedForWritingBeforeAnyWork() throws IOException {
+        Path file = Files.writeString(tmp.resolve("plain.txt"), "x\n");
+        // Missing folders are fine (they are made when written), and nothing is made by the check.
+        AtomicFiles.checkWritable(tmp.resolve("a/b/c.txt"));
+        assertFalse(Files.exists(tmp.resolve("a")));
+        AtomicFiles.checkWritable(file);
+        BadInputException inTheWay = assertThrows(BadInputException.class,
+                () -> AtomicFiles.checkWritable(file.resolve("sub/c.txt")));
+        assertTrue(inTheWay.getMessage().contains("is a file, not a folder"), inTheWay.getMessage());
+        Path locked = Files.createDirectory(tmp.resolve("locked"));
+        Files.setPosixFilePermissions(locked, java.nio.file.attribute.PosixFilePermissions.fromString("r-xr-xr-x"));
+        try {
+            // Root may write anywhere: the refusal can only be seen as another user.
+            assumeTrue(!Files.isWritable(locked), "running as a user who may write in a read-only folder");
+            BadInputException denied = assertThrows(BadInputException.class,
+                    () -> AtomicFiles.checkWritable(locked.resolve("m/manifest.properties")));
+            assertEquals("cannot write " + locked.resolve("m/manifest.properties") + ": permission denied",
+                    denied.getMessage());
+        } finally {
+            Files.setPosixFilePermissions(locked, java.nio.file.attribute.PosixFilePermissions.fromString("rwxr-xr-x"));
+        }
+    }
+
+    @Test
     void describesCommonFailuresInWords() {
         assertEquals("no such file or folder", AtomicFiles.describe(new java.nio.file.NoSuchFileException("x")));
         assertEquals("not UTF-8 text", AtomicFiles.describe(new java.nio.charset.MalformedInputException(1)));
