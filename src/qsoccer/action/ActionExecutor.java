@@ -49,11 +49,6 @@ public final class ActionExecutor {
         behaviours[a.id()] = b;
     }
 
-    /** The context the behaviours act through. */
-    public ActionContext context() {
-        return context;
-    }
-
     /** Starts action {@code id} (1-28) for player p. */
     public void start(Player p, int id) {
         p.action = id;

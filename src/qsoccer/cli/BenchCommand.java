@@ -38,6 +38,8 @@ final class BenchCommand implements Command {
 
     @Override
     public int run(String[] args, PrintStream out, PrintStream err) {
+        // Its experiment --quick draws charts: no display needed.
+        Headless.ensure();
         Options o = Options.parse(name(), args, Set.of("repeats"), Set.of("quiet"));
         o.noPositional();
         int repeats = (int) o.integer("repeats", 5, 1, 1000);

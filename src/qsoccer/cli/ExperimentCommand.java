@@ -65,6 +65,8 @@ final class ExperimentCommand implements Command {
 
     @Override
     public int run(String[] args, PrintStream out, PrintStream err) {
+        // The charts are pictures, drawn without a display.
+        Headless.ensure();
         Options o = Options.parse(name(), args, Set.of("variants", "seeds", "blocks", "train-per-block",
                 "eval-matches", "minutes", "seed", "threads", "out"), Set.of("quick", "quiet"));
         o.noPositional();

@@ -60,8 +60,9 @@ public final class Main {
         } catch (OutOfMemoryError e) {
             err.println("qsoccer " + cmd.name() + ": out of memory (try a larger -Xmx)");
             return 1;
-        } catch (RuntimeException e) {
-            // A bug, not the user's fault: still one line, with enough to report it.
+        } catch (RuntimeException | Error e) {
+            // A bug or a broken environment (AWT's errors are Errors), not the user's input:
+            // still one line, with enough to report it.
             err.println("qsoccer " + cmd.name() + ": internal error: " + e);
             return 1;
         }

@@ -45,11 +45,7 @@ final class RenderCommand implements Command {
 
     @Override
     public int run(String[] args, PrintStream out, PrintStream err) {
-        // Before anything touches AWT: render must work without a display, even where DISPLAY
-        // names one that is gone. (A JVM that already asked keeps its answer; that is harmless.)
-        if (System.getProperty("java.awt.headless") == null) {
-            System.setProperty("java.awt.headless", "true");
-        }
+        Headless.ensure();
         Options o = Options.parse(name(), args, Set.of("at", "out", "width", "height", "player"), Set.of("zones", "quiet"));
         // The replay first: without it the other options have nothing to refer to.
         ReplayFiles.requireOne(o, name());

@@ -1,5 +1,7 @@
 package qsoccer.learn;
 
+import java.util.List;
+
 import qsoccer.match.Formation;
 import qsoccer.match.Match;
 import qsoccer.match.MatchEvent;
@@ -102,8 +104,10 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
     }
 
     private void giveAll(boolean teamHasBall, RewardEvent e) {
-        for (Learner l : team.learners()) {
-            give(l, teamHasBall, e);
+        List<Learner> ls = team.learners();
+        // Indexed, not for-each: no iterator on every goal.
+        for (int i = 0; i < ls.size(); i++) {
+            give(ls.get(i), teamHasBall, e);
         }
     }
 

@@ -49,6 +49,8 @@ public final class Match {
 
     private final Player[] players = new Player[PLAYERS];
     private final TeamSheet[] sheets = new TeamSheet[2];
+    /** Each side's kick-off taker (slot in the team), fixed by the sheet. */
+    private final int[] kickers = new int[2];
     private final Formation[] formations = new Formation[2];
     private final int[] keepers = new int[2];
     private final Ball ball = new Ball();
@@ -104,6 +106,7 @@ public final class Match {
         sheets[1] = away;
         for (int s = 0; s < 2; s++) {
             formations[s] = new Formation(sheets[s].players());
+            kickers[s] = kickerSlot(sheets[s].players());
             Side side = s == 0 ? Side.HOME : Side.AWAY;
             for (int k = 0; k < TEAM_SIZE; k++) {
                 int i = s * TEAM_SIZE + k;
@@ -679,7 +682,7 @@ public final class Match {
             Formation f = formations[s];
             int sign = side.attackSign();
             boolean kicks = side == kicking;
-            int kicker = kicks ? kickerSlot(s) : -1;
+            int kicker = kicks ? kickers[s] : -1;
             for (int k = 0; k < TEAM_SIZE; k++) {
                 Player p = players[s * TEAM_SIZE + k];
                 double ox = f.kickOffX(k);
@@ -713,12 +716,11 @@ public final class Match {
                 p.nextDecision = now;
             }
         }
-        emit(EventType.KICK_OFF, kicking, first(kicking) + kickerSlot(kicking.ordinal()), -1, 0, true);
+        emit(EventType.KICK_OFF, kicking, first(kicking) + kickers[kicking.ordinal()], -1, 0, true);
     }
 
     /** The kicker is the first attacker on the sheet, else the first midfielder, else the last player. */
-    private int kickerSlot(int s) {
-        List<PlayerSheet> ps = sheets[s].players();
+    private static int kickerSlot(List<PlayerSheet> ps) {
         for (Role r : new Role[] {Role.ATT, Role.MID, Role.DEF}) {
             for (int k = 0; k < ps.size(); k++) {
                 if (ps.get(k).role() == r) {

@@ -107,16 +107,6 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
         return new Trainer(rate, maeTarget, minEpochs, patience, patienceSteps, minGain, cap);
     }
 
-    /** The same settings with another warm-up. */
-    public Trainer withMinEpochs(int epochs) {
-        return new Trainer(rate, maeTarget, epochs, patience, patienceSteps, minGain, maxEpochs);
-    }
-
-    /** The same settings with another learning rate. */
-    public Trainer withRate(double newRate) {
-        return new Trainer(newRate, maeTarget, minEpochs, patience, patienceSteps, minGain, maxEpochs);
-    }
-
     /** The plateau window in epochs for a training set of {@code examples} examples. */
     public int window(int examples) {
         long bySteps = examples == 0 ? 0 : (patienceSteps + (long) examples - 1) / examples;

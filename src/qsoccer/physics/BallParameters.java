@@ -93,11 +93,6 @@ public record BallParameters(
         return withAerodynamics(0, 0);
     }
 
-    /** The same ball with another drag coefficient (1/m). */
-    public BallParameters withDrag(double newDrag) {
-        return withAerodynamics(newDrag, magnus);
-    }
-
     /** The same ball with other drag (1/m) and Magnus (1/rad) coefficients. */
     public BallParameters withAerodynamics(double newDrag, double newMagnus) {
         return new BallParameters(radius, mass, gravity, newDrag, rollingFriction, groundRestitution,

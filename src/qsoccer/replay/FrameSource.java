@@ -40,9 +40,4 @@ public interface FrameSource {
     /** A hint that the viewer wants frames up to {@code time}; a live source plays on to reach it. */
     default void want(double time) {
     }
-
-    /** The events up to and including {@code time}. */
-    default List<MatchEvent> eventsUntil(double time) {
-        return events().stream().filter(e -> e.time() <= time + 1e-9).toList();
-    }
 }
