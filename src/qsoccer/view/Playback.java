@@ -14,7 +14,7 @@ import qsoccer.replay.MatchInfo;
  */
 public final class Playback {
     /** The speeds offered, as multiples of real time. */
-    public static final double[] SPEEDS = {0.25, 0.5, 1, 2, 4, 8, 16};
+    private static final double[] SPEEDS = {0.25, 0.5, 1, 2, 4, 8, 16};
     static final int REAL_TIME = 2;
     /** Shift-step jumps this many seconds. */
     static final double JUMP = 5.0;
