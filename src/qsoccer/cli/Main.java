@@ -8,6 +8,9 @@ import qsoccer.io.BadInputException;
 
 /** Entry point of {@code java -jar qsoccer.jar <command> [options]}. */
 public final class Main {
+    private static final String QUIET_NOTE = "Every command also takes --quiet: no progress line on stderr (train and\n"
+            + "experiment show one while stderr is a terminal; the others have none).";
+
     private Main() {}
 
     static List<Command> commands() {
@@ -67,9 +70,6 @@ public final class Main {
             return 1;
         }
     }
-
-    private static final String QUIET_NOTE = "Every command also takes --quiet: no progress line on stderr (train and\n"
-            + "experiment show one while stderr is a terminal; the others have none).";
 
     private static List<String> names() {
         return commands().stream().map(Command::name).toList();

@@ -113,11 +113,12 @@ public final class AtomicFiles {
      */
     public static void checkWritable(Path target) {
         Path abs = target.toAbsolutePath();
+        boolean exists = Files.exists(abs);
         if (abs.startsWith("/dev") || abs.startsWith("/proc")
-                || (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs))) {
+                || (exists && !Files.isRegularFile(abs) && !Files.isDirectory(abs))) {
             return;
         }
-        if (Files.exists(abs)) {
+        if (exists) {
             try {
                 // The file a link names is the one replaced, in its own folder.
                 abs = abs.toRealPath();

@@ -64,10 +64,9 @@ class LearningCommandsTest {
     @Test
     void trainRefusesAModelFolderItCouldNotWriteBeforeTraining() throws IOException {
         Path file = Files.writeString(tmp.resolve("plain.txt"), "x\n");
-        long t0 = System.nanoTime();
+        // Named after the option: the early check's message (a failed save at the end names the file only).
         MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "proposed", "--matches", "30",
                 "--model", file.resolve("m").toString()), "--model: cannot write");
-        assertTrue(System.nanoTime() - t0 < 1_000_000_000L, "refused before 30 matches of training");
     }
 
     @Test

@@ -118,13 +118,12 @@ class MatchCommandTest {
     @Test
     void anOutputThatCannotBeWrittenIsRefusedBeforeTheMatch() throws IOException {
         Path file = Files.writeString(tmp.resolve("plain.txt"), "x\n");
-        long t0 = System.nanoTime();
-        // A 90-minute match takes seconds; the refusal must come before it is played.
+        // Named after the option: the check before the match (a failed write after it names the file only).
         expectUserError(CliRunner.run("match", "--minutes", "90", "--trace", file.resolve("t.csv").toString()),
                 "--trace: cannot write");
-        expectUserError(CliRunner.run("match", "--minutes", "90", "--replay", file.resolve("sub/r.qsr").toString()),
-                "is a file, not a folder");
-        assertTrue(System.nanoTime() - t0 < 1_000_000_000L, "refused at once");
+        CliRunner replay = CliRunner.run("match", "--minutes", "90", "--replay", file.resolve("sub/r.qsr").toString());
+        expectUserError(replay, "--replay: cannot write");
+        assertTrue(replay.err.contains("is a file, not a folder"), replay.err);
         assertFalse(Files.exists(tmp.resolve("plain.txt/sub")));
     }
 
