@@ -3,10 +3,7 @@ package qsoccer.learn;
 import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
-import java.util.concurrent.ExecutionException;
-import java.util.concurrent.ExecutorService;
-import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
+import java.util.concurrent.Callable;
 
 import qsoccer.action.Action;
 import qsoccer.knowledge.QTable;
@@ -23,6 +20,7 @@ import qsoccer.policy.ExplorePolicy;
 import qsoccer.policy.Policy;
 import qsoccer.policy.RandomPolicy;
 import qsoccer.policy.RulePolicy;
+import qsoccer.sim.Parallel;
 import qsoccer.sim.Seeds;
 
 /**
@@ -255,36 +253,11 @@ public final class LearningTeam {
                 own.add(l);
             }
         }
-        Retrained[] results = new Retrained[own.size()];
-        int threads = Math.min(retrainThreads, own.size());
-        if (threads <= 1) {
-            for (int k = 0; k < own.size(); k++) {
-                results[k] = retrain(own.get(k));
-            }
-        } else {
-            ExecutorService pool = Executors.newFixedThreadPool(threads, r -> {
-                Thread t = new Thread(r, "qsoccer-retrain");
-                t.setDaemon(true);
-                return t;
-            });
-            try {
-                List<Future<Retrained>> futures = new ArrayList<>();
-                for (Learner l : own) {
-                    futures.add(pool.submit(() -> retrain(l)));
-                }
-                for (int k = 0; k < own.size(); k++) {
-                    results[k] = futures.get(k).get();
-                }
-            } catch (InterruptedException e) {
-                Thread.currentThread().interrupt();
-                throw new IllegalStateException("interrupted while retraining", e);
-            } catch (ExecutionException e) {
-                throw e.getCause() instanceof RuntimeException re ? re : new IllegalStateException(e.getCause());
-            } finally {
-                pool.shutdownNow();
-            }
+        List<Callable<Retrained>> tasks = new ArrayList<>();
+        for (Learner l : own) {
+            tasks.add(() -> retrain(l));
         }
-        for (Retrained r : results) {
+        for (Retrained r : Parallel.all(retrainThreads, tasks)) {
             filterNanos += r.filterNanos();
             networkNanos += r.networkNanos();
             if (r.examples() != null) {
