@@ -42,4 +42,9 @@ public final class ExplorePolicy implements Policy {
     public String name() {
         return "explore-" + base.name();
     }
+
+    @Override
+    public boolean readsInputs() {
+        return base.readsInputs();
+    }
 }

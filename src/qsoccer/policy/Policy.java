@@ -7,4 +7,13 @@ public interface Policy {
 
     /** The name the trace and the replay record, e.g. {@code rule} or {@code random}. */
     String name();
+
+    /**
+     * Whether {@link #choose} reads {@link Decision#inputs}. A policy that does not (the random
+     * one) spares the encoder, a quarter of a random match's time, unless a decision listener
+     * wants the inputs; its decisions then carry inputs 0.
+     */
+    default boolean readsInputs() {
+        return true;
+    }
 }

@@ -21,4 +21,10 @@ public final class RandomPolicy implements Policy {
     public String name() {
         return "random";
     }
+
+    /** A random choice needs only the legal actions. */
+    @Override
+    public boolean readsInputs() {
+        return false;
+    }
 }

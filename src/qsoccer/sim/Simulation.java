@@ -25,6 +25,7 @@ public final class Simulation {
     private final Memory[] memories = new Memory[Match.PLAYERS];
     private final Decision[] decisions = new Decision[Match.PLAYERS];
     private final Policy[] policies;
+    private final boolean[] readsInputs = new boolean[Match.PLAYERS];
     private final boolean[] hadBall = new boolean[Match.PLAYERS];
     private final ActionExecutor executor;
     private final MatchSeeds seeds;
@@ -49,6 +50,7 @@ public final class Simulation {
         for (int i = 0; i < Match.PLAYERS; i++) {
             memories[i] = new Memory();
             decisions[i] = new Decision(seeds.policy(i));
+            readsInputs[i] = policies[i].readsInputs();
         }
         this.executor = new ActionExecutor(new ActionContext(match, memories, seeds.execution()));
     }
@@ -63,7 +65,10 @@ public final class Simulation {
         return memories[i];
     }
 
-    /** Player i's last decision (inputs, legal actions, scores). */
+    /**
+     * Player i's last decision (inputs, legal actions, scores). Its inputs are 0 when his policy
+     * does not read them and no decision listener is attached.
+     */
     public Decision lastDecision(int i) {
         return decisions[i];
     }
@@ -138,7 +143,8 @@ public final class Simulation {
         int i = p.index;
         Sensors.perceive(match, i, memories[i], seeds.perception());
         Decision d = decisions[i];
-        d.inputs = Encoder.encode(match, i, memories[i]);
+        // The encoder only reads the world and the memory, so skipping it changes nothing else.
+        d.inputs = readsInputs[i] || !decisionListeners.isEmpty() ? Encoder.encode(match, i, memories[i]) : 0L;
         d.legalMask = Action.legalMask(has);
         d.role = p.role;
         d.player = i;

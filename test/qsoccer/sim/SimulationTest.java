@@ -94,4 +94,44 @@ class SimulationTest {
         int goals = m.goals(qsoccer.match.Side.HOME) + m.goals(qsoccer.match.Side.AWAY);
         assertEquals(1 + goals, kickOffs[0]);
     }
+
+    /** Every player's position and the ball's after each step, hashed. */
+    static long worldHash(Simulation sim) {
+        long[] h = {17};
+        sim.addTickListener(s -> {
+            Match m = s.match();
+            h[0] = 31 * h[0] + Double.doubleToLongBits(m.ball().x) + 7 * Double.doubleToLongBits(m.ball().y);
+            for (int i = 0; i < Match.PLAYERS; i++) {
+                h[0] = 31 * h[0] + Double.doubleToLongBits(m.player(i).x);
+            }
+        });
+        sim.run();
+        return h[0];
+    }
+
+    @Test
+    void randomPlayersSpareTheEncoderAndPlayTheSameMatch() {
+        Simulation spared = new Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 1, 9,
+                policies("random", "random"));
+        long a = worldHash(spared);
+        Simulation encoded = new Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 1, 9,
+                policies("random", "random"));
+        long[] withInputs = new long[1];
+        encoded.addDecisionListener((p, d, action, policy) -> {
+            if (d.inputs != 0) {
+                withInputs[0]++;
+            }
+        });
+        long b = worldHash(encoded);
+        assertEquals(a, b, "the encoder must not change the match");
+        assertEquals(encoded.decisionCount(), withInputs[0], "a listener gets every decision's inputs");
+        assertEquals(spared.decisionCount(), encoded.decisionCount());
+        // Without a listener, a random outfielder's inputs were never encoded; the rule keeper's were.
+        int outfielder = 5;
+        int keeper = 0;
+        assertEquals(0L, spared.lastDecision(outfielder).inputs);
+        assertNotEquals(0L, spared.lastDecision(keeper).inputs);
+        assertTrue(new RulePolicy().readsInputs());
+        assertTrue(!new RandomPolicy().readsInputs());
+    }
 }
