@@ -45,7 +45,7 @@ final class ExportCommand implements Command {
             Options.notSameFile("csv", csv, "the replay being read", Path.of(o.positional().get(0)));
         }
         Replay r = ReplayFiles.positional(o, name());
-        CsvExport.write(r, csv);
+        Options.writing("csv", () -> CsvExport.write(r, csv));
         return 0;
     }
 }

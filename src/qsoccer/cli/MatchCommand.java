@@ -85,10 +85,11 @@ final class MatchCommand implements Command {
         Recorder recorder = replay == null ? null : Recorder.attach(sim, seed);
         sim.run();
         if (recorder != null) {
-            recorder.write(replay);
+            Options.writing("replay", () -> recorder.write(replay));
         }
         if (tracer != null) {
-            tracer.write(trace);
+            TraceWriter t = tracer;
+            Options.writing("trace", () -> t.write(trace));
         }
         Match m = sim.match();
         printStats(out, m, stats);

@@ -180,6 +180,19 @@ final class Options {
     }
 
     /**
+     * Runs the write of the output file of option {@code name}, naming the option in the one
+     * line a failed write gives (the early check in {@link #outputFile} cannot foresee every
+     * failure, for instance a file in {@code /proc}).
+     */
+    static void writing(String name, Runnable write) {
+        try {
+            write.run();
+        } catch (BadInputException e) {
+            throw new BadInputException("--" + name + ": " + e.getMessage());
+        }
+    }
+
+    /**
      * Refuses an output file that is also another file of the command ({@code otherName} says
      * which), since writing it would destroy the other.
      */

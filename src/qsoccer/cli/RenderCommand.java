@@ -73,7 +73,8 @@ final class RenderCommand implements Command {
         }
         int selected = o.has("player") ? ReplayFiles.player(r.info(), "player", o.string("player", "")) : -1;
         FramePainter.Overlay overlay = new FramePainter.Overlay(o.flag("zones"), selected, "", null, null);
-        FrameRenderer.writePng(FrameRenderer.render(r, at, width, height, overlay), png);
+        java.awt.image.BufferedImage picture = FrameRenderer.render(r, at, width, height, overlay);
+        Options.writing("out", () -> FrameRenderer.writePng(picture, png));
         return 0;
     }
 }

@@ -118,12 +118,13 @@ public final class TeamSheetReader {
     }
 
     private void row(int lineNo, String[] fields) {
-        checkCount(lineNo, fields);
-        for (int i = 0; i < fields.length; i++) {
+        // Quotes first: a quoted name with a comma would otherwise read as a column too many.
+        for (int i = 0; i < Math.min(fields.length, COLUMNS); i++) {
             if (fields[i].indexOf('"') >= 0) {
                 throw fail(lineNo, column(i) + ": quotes are not supported, got " + shown(fields[i]));
             }
         }
+        checkCount(lineNo, fields);
         int number = integer(fields[0]);
         if (number < PlayerSheet.MIN_NUMBER || number > PlayerSheet.MAX_NUMBER) {
             throw fail(lineNo, column(0) + ": shirt number must be an integer 1-99, got " + shown(fields[0]));
@@ -174,8 +175,15 @@ public final class TeamSheetReader {
     }
 
     private void checkCount(int lineNo, String[] fields) {
-        if (fields.length != COLUMNS) {
-            throw fail(lineNo, "expected " + COLUMNS + " columns, got " + fields.length);
+        // Name the first column the line lacks, or the first one too many: where the line ends
+        // against the header (a field left out earlier shifts the rest, which the line shows).
+        if (fields.length < COLUMNS) {
+            throw fail(lineNo, column(fields.length) + ": missing, the line has " + fields.length
+                    + " columns, a team sheet has " + COLUMNS);
+        }
+        if (fields.length > COLUMNS) {
+            throw fail(lineNo, "column " + (COLUMNS + 1) + ": one too many, the line has " + fields.length
+                    + " columns, a team sheet has " + COLUMNS);
         }
     }
 

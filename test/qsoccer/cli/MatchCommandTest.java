@@ -55,6 +55,30 @@ class MatchCommandTest {
     }
 
     @Test
+    void traceFileIsByteIdenticalForOneSeedAndDiffersForAnother() throws IOException {
+        byte[][] files = new byte[3][];
+        long[] seeds = {5, 5, 6};
+        for (int i = 0; i < 3; i++) {
+            Path t = tmp.resolve("t" + i + ".csv");
+            CliRunner r = CliRunner.run("match", "--home", "random", "--away", "rule", "--minutes", "1",
+                    "--seed", Long.toString(seeds[i]), "--trace", t.toString());
+            assertEquals(0, r.code, r.err);
+            files[i] = Files.readAllBytes(t);
+        }
+        assertTrue(files[0].length > 10_000);
+        assertTrue(java.util.Arrays.equals(files[0], files[1]), "the same seed writes the same bytes");
+        assertFalse(java.util.Arrays.equals(files[0], files[2]), "another seed another trace");
+    }
+
+    @Test
+    void aWriteThatFailsLateStillNamesTheOption() {
+        // Files in /proc pass the early check (it leaves special files alone) and fail on writing.
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")));
+        expectUserError(CliRunner.run("match", "--minutes", "0.1", "--trace", "/proc/no-such-dir/t.csv"),
+                "--trace: cannot write /proc/no-such-dir/t.csv");
+    }
+
+    @Test
     void unknownOptionAndBadValues() {
         expectUserError(CliRunner.run("match", "--bogus", "1"), "--bogus");
         expectUserError(CliRunner.run("match", "--seed", "abc"), "--seed");

@@ -128,19 +128,22 @@ class TeamSheetReaderTest {
     void missingColumn() throws IOException {
         List<String> lines = goodLines();
         lines.set(2, lines.get(2).substring(0, lines.get(2).lastIndexOf(',')));
-        assertRefused(lines, ":3: expected 26 columns, got 25");
+        assertRefused(lines, ":3: column 26 (consistence): missing, the line has 25 columns, a team sheet has 26");
+        List<String> early = goodLines();
+        early.set(3, String.join(",", java.util.Arrays.copyOf(early.get(3).split(","), 9)));
+        assertRefused(early, ":4: column 10 (defensive): missing, the line has 9 columns, a team sheet has 26");
     }
 
     @Test
     void extraColumn() throws IOException {
         List<String> lines = goodLines();
         lines.set(6, lines.get(6) + ",12");
-        assertRefused(lines, ":7: expected 26 columns, got 27");
+        assertRefused(lines, ":7: column 27: one too many, the line has 27 columns, a team sheet has 26");
     }
 
     @Test
-    void quotedNameWithCommaIsAColumnCount() throws IOException {
-        assertRefused(withField(4, 2, "\"Smith, J\""), ":4: expected 26 columns, got 27");
+    void quotedNameWithCommaIsNamedAsQuotes() throws IOException {
+        assertRefused(withField(4, 2, "\"Smith, J\""), ":4: column 2 (name): quotes are not supported, got \"\"Smith\"");
     }
 
     @Test
