@@ -36,7 +36,7 @@ public enum Action {
     DRIBBLE(14, "Dribble", Type.ATTACKING_MOVE, WithBall.YES),
     /** A lofted pass to the most advanced known teammate at least 20 m away (Passing, Shoot Power). */
     LONG_PASS(15, "Long pass", Type.PASSING, WithBall.YES),
-    /** A ground pass to the nearest known teammate with a free lane, forward preferred (Passing, Technique). */
+    /** A ground pass to the best-scored known teammate: forward, about 15 m, free lane and room (Passing, Technique). */
     SHORT_PASS(16, "Short pass", Type.PASSING, WithBall.YES),
     /** A firm ground pass into the space 7 m ahead of the best-placed forward teammate (Passing, Flair). */
     THROUGH_PASS(17, "Through pass", Type.PASSING, WithBall.YES),
@@ -59,9 +59,9 @@ public enum Action {
     HEADING_SHOOT(24, "Heading", Type.SHOOTING, WithBall.EITHER),
     /** A bicycle kick at goal (Technique, Jumping, Balance); see 19 without it. */
     OVERHEAD_KICK(25, "Over head kick", Type.SHOOTING, WithBall.EITHER),
-    /** Close in on the carrier and tackle within 1.4 m (Tackle, Aggressive, Strength). */
+    /** Close in on the carrier and tackle within 1.4 m (Tackle, Aggressive, Strength, Defensive). */
     TACKLE(26, "Tackle", Type.INTERCEPTION, WithBall.NO),
-    /** Slide in from up to 2.4 m (Sliding); a miss leaves the tackler on the ground. */
+    /** Slide in from up to 2.4 m (Sliding); won or lost, the tackler is down for 1.2 s. */
     SLIDING(27, "Sliding", Type.INTERCEPTION, WithBall.NO),
     /** Without the ball turn 120 degrees to look for it; with it, turn to face the opponent goal. */
     TURNING(28, "Turning", Type.COMBINATION, WithBall.EITHER);

@@ -36,13 +36,13 @@ final class Challenges {
     /**
      * 26: close in on the carrier where he is taking the ball and tackle once the ball looks
      * within 1.26 m (90 % of the 1.4 m {@link Match#TACKLE_REACH}, as the ball is only
-     * perceived); Tackle, Aggressive and Strength against the carrier's skills decide it.
+     * perceived); Tackle, Aggressive, Strength and Defensive against the carrier's skills decide it.
      */
     static final Behaviour TACKLE = tackle(false, Action.TACKLE);
     /**
      * 27: the same run, then a slide once the ball looks within 2.16 m (90 % of the 2.4 m
-     * {@link Match#SLIDE_REACH}), read from Sliding; a slide that misses leaves the tackler on
-     * the ground for a while.
+     * {@link Match#SLIDE_REACH}), read from Sliding; won or lost, a slide leaves the tackler on
+     * the ground for 1.2 s.
      */
     static final Behaviour SLIDING = tackle(true, Action.SLIDING);
 }

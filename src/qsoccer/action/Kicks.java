@@ -191,7 +191,7 @@ final class Kicks {
         return bestKnownMate(c, p, LONG_PASS_SCORE);
     }
 
-    /** The best known teammate 4-30 m away with a free lane, forward preferred; else the nearest known one. */
+    /** The best-scored known teammate (see SHORT_PASS_SCORE: 4-30 m away, free lane, forward preferred). */
     static int shortPassTarget(ActionContext c, Player p) {
         return bestKnownMate(c, p, SHORT_PASS_SCORE);
     }
@@ -216,7 +216,7 @@ final class Kicks {
         p.actionY = ActionContext.clampY(m.y(t));
     }
 
-    /** A goal target: the corner (0.5 m inside the post) farther from the known keeper, at a height. */
+    /** A goal target: the corner (0.3 m inside the post) farther from the known keeper, at a height. */
     static void aimAtGoal(ActionContext c, Player p) {
         Memory m = c.memory(p.index);
         double gx = ActionContext.oppGoalX(p);

@@ -580,9 +580,9 @@ public final class Match {
     }
 
     /**
-     * A tackle on the ball carrier. Out of reach it misses (a slide leaves the tackler on the
-     * ground); within reach Tackle (or Sliding), Aggressive and Strength meet Dribble, Balance and
-     * Strength. A won standing tackle usually takes the ball; a slide knocks it loose.
+     * A tackle on the ball carrier. A slide puts the tackler on the ground, won or lost; out of
+     * reach it misses; within reach Tackle (or Sliding), Aggressive, Strength and Defensive meet
+     * Dribble, Balance and Strength. A won standing tackle usually takes the ball; a slide knocks it loose.
      *
      * @return whether the tackle reached the carrier (the duel was fought)
      */
