@@ -34,7 +34,7 @@ public enum Action {
     ATTACK_3(13, "Play attack type 3", Type.ATTACKING_MOVE, WithBall.EITHER),
     /** Run with the ball toward the opponent goal, swerving away from opponents in front. */
     DRIBBLE(14, "Dribble", Type.ATTACKING_MOVE, WithBall.YES),
-    /** A lofted pass to the most advanced known teammate at least 20 m away (Passing, Shoot Power). */
+    /** A lofted pass to the most advanced known teammate, preferring one 20 m or more away with room and a free start (Passing, Shoot Power). */
     LONG_PASS(15, "Long pass", Type.PASSING, WithBall.YES),
     /** A ground pass to the best-scored known teammate: forward, about 15 m, free lane and room (Passing, Technique). */
     SHORT_PASS(16, "Short pass", Type.PASSING, WithBall.YES),

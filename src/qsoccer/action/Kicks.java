@@ -186,7 +186,7 @@ final class Kicks {
         return gain * 0.3 + c.opponentGap(p, lx, ty) - 0.1 * Planar.dist(p.x, p.y, lx, ty);
     };
 
-    /** Most advanced known teammate at least 20 m away (else the most advanced known one). */
+    /** The best-scored known teammate (see LONG_PASS_SCORE: most advanced, 20 m or more away, with room, not blocked at the foot). */
     static int longPassTarget(ActionContext c, Player p) {
         return bestKnownMate(c, p, LONG_PASS_SCORE);
     }

@@ -118,7 +118,7 @@ final class TrainCommand implements Command {
             }
         }
         progress.done();
-        ModelFolder.save(team, dir);
+        Options.writing("model", () -> ModelFolder.save(team, dir));
         out.printf(Locale.ROOT, "trained %s for %d %s (%d in all): goals %d-%d, knowledge %d, training set %d%n",
                 variant.name(), matches, matches == 1 ? "match" : "matches", team.matchesTrained(), gf, ga,
                 team.knowledge(), team.trainingSetSize());

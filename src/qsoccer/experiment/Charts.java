@@ -8,7 +8,6 @@ import java.awt.Graphics2D;
 import java.awt.Polygon;
 import java.awt.RenderingHints;
 import java.awt.image.BufferedImage;
-import java.io.IOException;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashMap;
@@ -17,9 +16,7 @@ import java.util.Locale;
 import java.util.Map;
 import java.util.function.ToDoubleFunction;
 
-import javax.imageio.ImageIO;
-
-import qsoccer.io.AtomicFiles;
+import qsoccer.io.PngFiles;
 
 /**
  * Draws the experiment's charts with Java2D: the learning curve (win rate against training
@@ -214,11 +211,7 @@ public final class Charts {
             g.drawString("bands: 95 % over seeds", right + 25, legendY + 10);
         }
         g.dispose();
-        AtomicFiles.writeBytes(file, os -> {
-            if (!ImageIO.write(img, "png", os)) {
-                throw new IOException("no PNG writer");
-            }
-        });
+        PngFiles.write(img, file);
     }
 
     private static double clamp(double v, double lo, double hi) {

@@ -178,12 +178,13 @@ public final class TeamSheetReader {
         // Name the first column the line lacks, or the first one too many: where the line ends
         // against the header (a field left out earlier shifts the rest, which the line shows).
         if (fields.length < COLUMNS) {
-            throw fail(lineNo, column(fields.length) + ": missing, the line has " + fields.length
-                    + " columns, a team sheet has " + COLUMNS);
+            throw fail(lineNo, column(fields.length) + ": missing, the line has " + columns(fields.length)
+                    + ", a team sheet has " + COLUMNS);
         }
         if (fields.length > COLUMNS) {
-            throw fail(lineNo, "column " + (COLUMNS + 1) + ": one too many, the line has " + fields.length
-                    + " columns, a team sheet has " + COLUMNS);
+            int extra = fields.length - COLUMNS;
+            throw fail(lineNo, "column " + (COLUMNS + 1) + (extra == 1 ? ": one too many" : " on: " + extra + " too many")
+                    + ", the line has " + columns(fields.length) + ", a team sheet has " + COLUMNS);
         }
     }
 
@@ -194,6 +195,10 @@ public final class TeamSheetReader {
 
     private BadInputException fail(int lineNo, String what) {
         return new BadInputException(source + ":" + lineNo + ": " + what);
+    }
+
+    private static String columns(int n) {
+        return n + (n == 1 ? " column" : " columns");
     }
 
     /** "column 12 (heading)": the 1-based position and its header name. */

@@ -4,9 +4,7 @@ import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
 import java.nio.file.Path;
 
-import javax.imageio.ImageIO;
-
-import qsoccer.io.AtomicFiles;
+import qsoccer.io.PngFiles;
 import qsoccer.replay.Frame;
 import qsoccer.replay.FrameSource;
 
@@ -30,10 +28,6 @@ public final class FrameRenderer {
 
     /** Writes an image as PNG atomically. */
     public static void writePng(BufferedImage img, Path file) {
-        AtomicFiles.writeBytes(file, out -> {
-            if (!ImageIO.write(img, "png", out)) {
-                throw new IllegalStateException("this Java has no PNG writer");
-            }
-        });
+        PngFiles.write(img, file);
     }
 }

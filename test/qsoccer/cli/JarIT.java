@@ -75,6 +75,17 @@ class JarIT {
     }
 
     @Test
+    void aPictureThatCannotBeWrittenIsOneLineToo() throws Exception {
+        // A full disk: ImageIO once left a cached stream whose closer thread threw at exit.
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.exists(Path.of("/dev/full")));
+        assertEquals(0, jar("match", "--minutes", "0.2", "--replay", "r.qsr").code);
+        Result r = jar("render", "r.qsr", "--at", "5", "--out", "/dev/full");
+        assertEquals(2, r.code, r.err);
+        assertEquals(1, r.err.strip().lines().count(), r.err);
+        assertTrue(r.err.startsWith("qsoccer render: --out: cannot write /dev/full"), r.err);
+    }
+
+    @Test
     void helpListsCommands() throws Exception {
         Result r = jar("--help");
         assertEquals(0, r.code);

@@ -76,6 +76,8 @@ class MatchCommandTest {
         org.junit.jupiter.api.Assumptions.assumeTrue(Files.isDirectory(Path.of("/proc/self")));
         expectUserError(CliRunner.run("match", "--minutes", "0.1", "--trace", "/proc/no-such-dir/t.csv"),
                 "--trace: cannot write /proc/no-such-dir/t.csv");
+        expectUserError(CliRunner.run("match", "--minutes", "0.1", "--replay", "/proc/no-such-dir/r.qsr"),
+                "--replay: ");
     }
 
     @Test

@@ -139,6 +139,21 @@ class TeamSheetReaderTest {
         List<String> lines = goodLines();
         lines.set(6, lines.get(6) + ",12");
         assertRefused(lines, ":7: column 27: one too many, the line has 27 columns, a team sheet has 26");
+        lines.set(6, lines.get(6) + ",13");
+        assertRefused(lines, ":7: column 27 on: 2 too many, the line has 28 columns, a team sheet has 26");
+    }
+
+    @Test
+    void headerOfTheWrongLength() throws IOException {
+        List<String> lines = goodLines();
+        lines.set(0, "number");
+        assertRefused(lines, ":1: column 2 (name): missing, the line has 1 column, a team sheet has 26");
+        lines = goodLines();
+        lines.set(0, lines.get(0).substring(0, lines.get(0).lastIndexOf(',')));
+        assertRefused(lines, ":1: column 26 (consistence): missing, the line has 25 columns, a team sheet has 26");
+        lines = goodLines();
+        lines.set(0, lines.get(0) + ",notes");
+        assertRefused(lines, ":1: column 27: one too many, the line has 27 columns, a team sheet has 26");
     }
 
     @Test

@@ -1,6 +1,7 @@
 package qsoccer.sim;
 
 import static org.junit.jupiter.api.Assertions.assertEquals;
+import static org.junit.jupiter.api.Assertions.assertFalse;
 import static org.junit.jupiter.api.Assertions.assertNotEquals;
 import static org.junit.jupiter.api.Assertions.assertTrue;
 
@@ -11,6 +12,7 @@ import qsoccer.match.Match;
 import qsoccer.match.Role;
 import qsoccer.match.TeamSheet;
 import qsoccer.perception.Inputs;
+import qsoccer.policy.ExplorePolicy;
 import qsoccer.policy.Policy;
 import qsoccer.policy.RandomPolicy;
 import qsoccer.policy.RulePolicy;
@@ -132,6 +134,8 @@ class SimulationTest {
         assertEquals(0L, spared.lastDecision(outfielder).inputs);
         assertNotEquals(0L, spared.lastDecision(keeper).inputs);
         assertTrue(new RulePolicy().readsInputs());
-        assertTrue(!new RandomPolicy().readsInputs());
+        assertFalse(new RandomPolicy().readsInputs());
+        assertFalse(new ExplorePolicy(new RandomPolicy(), 0.5).readsInputs(), "exploring around random reads nothing");
+        assertTrue(new ExplorePolicy(new RulePolicy(), 0.5).readsInputs(), "exploring passes the question on");
     }
 }
