@@ -34,9 +34,12 @@ public enum Action {
     ATTACK_3(13, "Play attack type 3", Type.ATTACKING_MOVE, WithBall.EITHER),
     /** Run with the ball toward the opponent goal, swerving away from opponents in front. */
     DRIBBLE(14, "Dribble", Type.ATTACKING_MOVE, WithBall.YES),
-    /** A lofted pass to the most advanced known teammate, preferring one 20 m or more away with room and a free start (Passing, Shoot Power). */
+    /**
+     * A lofted pass to the most advanced known teammate, preferring one 20 m or more away with
+     * room and a free start (Passing, Shoot Power).
+     */
     LONG_PASS(15, "Long pass", Type.PASSING, WithBall.YES),
-    /** A ground pass to the best-scored known teammate: forward, about 15 m, free lane and room (Passing, Technique). */
+    /** A ground pass to the best-scored teammate: forward, about 15 m, free lane, room (Passing, Technique). */
     SHORT_PASS(16, "Short pass", Type.PASSING, WithBall.YES),
     /** A firm ground pass into the space 7 m ahead of the best-placed forward teammate (Passing, Flair). */
     THROUGH_PASS(17, "Through pass", Type.PASSING, WithBall.YES),

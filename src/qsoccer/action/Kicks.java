@@ -186,7 +186,7 @@ final class Kicks {
         return gain * 0.3 + c.opponentGap(p, lx, ty) - 0.1 * Planar.dist(p.x, p.y, lx, ty);
     };
 
-    /** The best-scored known teammate (see LONG_PASS_SCORE: most advanced, 20 m or more away, with room, not blocked at the foot). */
+    /** The best-scored known teammate by LONG_PASS_SCORE (most advanced, 20 m away, room, a free start). */
     static int longPassTarget(ActionContext c, Player p) {
         return bestKnownMate(c, p, LONG_PASS_SCORE);
     }

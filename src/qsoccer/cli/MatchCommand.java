@@ -76,9 +76,8 @@ final class MatchCommand implements Command {
         Simulation sim = new Simulation(home, away, minutes, seed, policies);
         MatchStats stats = new MatchStats();
         sim.addMatchListener(stats);
-        TraceWriter tracer = null;
-        if (trace != null) {
-            tracer = new TraceWriter();
+        TraceWriter tracer = trace == null ? null : new TraceWriter();
+        if (tracer != null) {
             sim.addDecisionListener(tracer);
         }
         // The recorder only reads the match, so recording leaves the result of a seed unchanged.
@@ -88,8 +87,7 @@ final class MatchCommand implements Command {
             Options.writing("replay", () -> recorder.write(replay));
         }
         if (tracer != null) {
-            TraceWriter t = tracer;
-            Options.writing("trace", () -> t.write(trace));
+            Options.writing("trace", () -> tracer.write(trace));
         }
         Match m = sim.match();
         printStats(out, m, stats);

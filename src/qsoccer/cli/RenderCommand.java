@@ -1,11 +1,13 @@
 package qsoccer.cli;
 
+import java.awt.image.BufferedImage;
 import java.io.PrintStream;
 import java.nio.file.Path;
 import java.util.Locale;
 import java.util.Set;
 
 import qsoccer.io.BadInputException;
+import qsoccer.io.PngFiles;
 import qsoccer.replay.Replay;
 import qsoccer.view.FramePainter;
 import qsoccer.view.FrameRenderer;
@@ -73,8 +75,8 @@ final class RenderCommand implements Command {
         }
         int selected = o.has("player") ? ReplayFiles.player(r.info(), "player", o.string("player", "")) : -1;
         FramePainter.Overlay overlay = new FramePainter.Overlay(o.flag("zones"), selected, "", null, null);
-        java.awt.image.BufferedImage picture = FrameRenderer.render(r, at, width, height, overlay);
-        Options.writing("out", () -> FrameRenderer.writePng(picture, png));
+        BufferedImage picture = FrameRenderer.render(r, at, width, height, overlay);
+        Options.writing("out", () -> PngFiles.write(picture, png));
         return 0;
     }
 }

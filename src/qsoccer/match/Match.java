@@ -582,7 +582,8 @@ public final class Match {
     /**
      * A tackle on the ball carrier. A slide puts the tackler on the ground, won or lost; out of
      * reach it misses; within reach Tackle (or Sliding), Aggressive, Strength and Defensive meet
-     * Dribble, Balance and Strength. A won standing tackle usually takes the ball; a slide knocks it loose.
+     * Dribble, Balance and Strength. A won standing tackle usually takes the ball; a slide knocks
+     * it loose.
      *
      * @return whether the tackle reached the carrier (the duel was fought)
      */

@@ -183,8 +183,9 @@ public final class TeamSheetReader {
         }
         if (fields.length > COLUMNS) {
             int extra = fields.length - COLUMNS;
-            throw fail(lineNo, "column " + (COLUMNS + 1) + (extra == 1 ? ": one too many" : " on: " + extra + " too many")
-                    + ", the line has " + columns(fields.length) + ", a team sheet has " + COLUMNS);
+            String what = extra == 1 ? ": one too many" : " on: " + extra + " too many";
+            throw fail(lineNo, "column " + (COLUMNS + 1) + what + ", the line has " + columns(fields.length)
+                    + ", a team sheet has " + COLUMNS);
         }
     }
 

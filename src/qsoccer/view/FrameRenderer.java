@@ -2,13 +2,11 @@ package qsoccer.view;
 
 import java.awt.Graphics2D;
 import java.awt.image.BufferedImage;
-import java.nio.file.Path;
 
-import qsoccer.io.PngFiles;
 import qsoccer.replay.Frame;
 import qsoccer.replay.FrameSource;
 
-/** Draws a frame into an image without a screen, and writes it as PNG; {@code render} uses it. */
+/** Draws a frame into an image without a screen; {@code render} writes it with {@code PngFiles}. */
 public final class FrameRenderer {
     private FrameRenderer() {}
 
@@ -24,10 +22,5 @@ public final class FrameRenderer {
             g.dispose();
         }
         return img;
-    }
-
-    /** Writes an image as PNG atomically. */
-    public static void writePng(BufferedImage img, Path file) {
-        PngFiles.write(img, file);
     }
 }
