@@ -159,4 +159,43 @@ class LearningTeamTest {
             }
         }
     }
+
+    @Test
+    void sameRoleLearnersShareOneNetworkPolicyAndPlayTheSameMatch() {
+        for (Variant v : new Variant[] {Variant.PROPOSED, Variant.parse("decompose+network")}) {
+            LearningTeam t = new LearningTeam(v, TeamSheet.defaultHome(), 3);
+            Teams.fillRandomly(t, new SplittableRandom(4), 200);
+            t.afterMatch();
+            Policy[] shared = t.policies(0, false);
+            java.util.Set<Policy> brains = java.util.Collections.newSetFromMap(new java.util.IdentityHashMap<>());
+            for (Policy p : shared) {
+                if (p instanceof NetworkPolicy) {
+                    brains.add(p);
+                }
+            }
+            // With transfer one network per role (defenders, midfielders, attackers); without, ten.
+            assertEquals(v.transfer() ? 3 : 10, brains.size(), v.name());
+            // A network policy of his own for every player gives the very same match.
+            Policy[] own = new Policy[shared.length];
+            for (int k = 0; k < own.length; k++) {
+                Learner l = t.learner(k);
+                own[k] = l == null ? shared[k] : new NetworkPolicy(l.network().copy(), false);
+            }
+            assertEquals(trace(own), trace(shared), v.name());
+        }
+    }
+
+    private static String trace(Policy[] home) {
+        Policy[] all = new Policy[qsoccer.match.Match.PLAYERS];
+        System.arraycopy(home, 0, all, 0, home.length);
+        for (int k = home.length; k < all.length; k++) {
+            all[k] = new qsoccer.policy.RulePolicy();
+        }
+        qsoccer.sim.Simulation sim = new qsoccer.sim.Simulation(TeamSheet.defaultHome(), TeamSheet.defaultAway(),
+                1, 21, all);
+        qsoccer.sim.TraceWriter w = new qsoccer.sim.TraceWriter();
+        sim.addDecisionListener(w);
+        sim.run();
+        return w.text();
+    }
 }
