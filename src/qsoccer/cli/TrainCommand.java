@@ -45,8 +45,9 @@ final class TrainCommand implements Command {
               --matches N   training matches (default 30)
               --seed N      the run's seed (default 1)
               --minutes M   simulated minutes per match (default 10)
-              --threads N   networks retrained at once between matches (default: all
-                            cores); the model does not depend on it
+              --threads N   networks retrained at once, beside the match being played
+                            (default: one fewer than the cores, at least 1); the model
+                            does not depend on it
             """;
     }
 
@@ -98,7 +99,8 @@ final class TrainCommand implements Command {
         } else {
             team = new LearningTeam(variant, home, seed);
         }
-        int threads = (int) o.integer("threads", Runtime.getRuntime().availableProcessors(), 1, 1024);
+        // One core plays the next match while the others retrain (see LearningTeam.afterMatch).
+        int threads = (int) o.integer("threads", Math.max(1, Runtime.getRuntime().availableProcessors() - 1), 1, 1024);
         team.retrainThreads(threads);
         Progress progress = new Progress(err, o.flag("quiet"));
         int gf = 0;
@@ -118,6 +120,9 @@ final class TrainCommand implements Command {
             }
         }
         progress.done();
+        long t0 = System.nanoTime();
+        team.finishRetraining();
+        learnNanos += System.nanoTime() - t0;
         Options.writing("model", () -> ModelFolder.save(team, dir));
         out.printf(Locale.ROOT, "trained %s for %d %s (%d in all): goals %d-%d, knowledge %d, training set %d%n",
                 variant.name(), matches, matches == 1 ? "match" : "matches", team.matchesTrained(), gf, ga,
@@ -129,11 +134,18 @@ final class TrainCommand implements Command {
                 out.printf(Locale.ROOT, "network: mae %.4f, agreement %.4f%n", team.mae(), team.agreement());
             }
         }
-        // Filter and network times are work, added over the threads that retrain at once.
-        out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s,"
-                + " filter %.1f s, network %.1f s%s)%n", simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9,
-                team.filterNanos() / 1e9, team.networkNanos() / 1e9,
-                threads > 1 && variant.network() ? ", of work on up to " + threads + " threads" : "");
+        // Filter and network times are work on the retraining threads, most of it done while the
+        // next match was played; the wait is what the run spent on them with no match going on.
+        if (variant.network()) {
+            out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s,"
+                    + " waiting for the networks %.1f s); filter %.1f s and network %.1f s of work on up to %d"
+                    + " %s, beside the matches%n", simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9,
+                    team.retrainWaitNanos() / 1e9, team.filterNanos() / 1e9, team.networkNanos() / 1e9, threads,
+                    threads == 1 ? "thread" : "threads");
+        } else {
+            out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s)%n",
+                    simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9);
+        }
         out.println("model written to " + dir);
         return 0;
     }

@@ -58,7 +58,10 @@ public final class LearningTeam {
     private long transferNanos;
     private long filterNanos;
     private long networkNanos;
+    private long retrainWaitNanos;
     private int retrainThreads = 1;
+    // The retraining started after the last training match, running while the next is played.
+    private Retraining retraining;
     // The team's union of data is costly to count over 100,000+ entries and changes only
     // between matches: counted once, then kept until the next match's learning.
     private int countedKnowledge = -1;
@@ -123,9 +126,19 @@ public final class LearningTeam {
      * network policy within the match, and so its cache of choices: the same choices, a quarter
      * fewer passes (measured on six matches of the seed-1 model: 64 % of decisions answered from
      * the cache against 52 % with a cache per player). A match runs on one thread, so sharing the
-     * network's scratch space is safe.
+     * network's scratch space is safe. A retraining under way is waited for first.
      */
     public Policy[] policies(double epsilon, boolean explain) {
+        finishRetraining();
+        return playingPolicies(epsilon, explain);
+    }
+
+    /**
+     * The policies of {@link #policies} with the networks as they are, without waiting for a
+     * retraining under way: those of the retraining before it (the one-match lag of
+     * {@link #afterMatch}), for the next training match.
+     */
+    Policy[] playingPolicies(double epsilon, boolean explain) {
         Policy[] p = new Policy[Match.TEAM_SIZE];
         Policy keeper = new RulePolicy();
         List<NetworkPolicy> brains = new ArrayList<>();
@@ -167,6 +180,16 @@ public final class LearningTeam {
      * After a training match: with transfer, same-role learners merge their experience and each
      * continues from the merged data; then, with the network switch, the training set is filtered
      * (per role with transfer, per player without) and each network is retrained offline.
+     *
+     * <p>The retraining runs on other threads and this returns once it has started: the filter
+     * reads a copy of the tables, and the back-propagation a copy of the networks. The next
+     * training match is played meanwhile with the networks as they are, those of the retraining
+     * before (started after the match before this one, and waited for here). So within a run of
+     * training matches, match {@code k+1} plays the networks retrained after match {@code k-1},
+     * a lag of one match, as actor-learner designs have; the first match after
+     * {@link #finishRetraining} plays the newest. The lag is fixed, so results do not depend on
+     * threads or timing; measured over 24 training seeds (30 matches, evaluated on the 50 matches
+     * of seed 7) it made no difference to the play: -2.43 goals per match against -2.49 without.
      */
     public void afterMatch() {
         countedKnowledge = -1;
@@ -186,7 +209,8 @@ public final class LearningTeam {
         transferNanos += System.nanoTime() - t0;
         matchesTrained++;
         if (variant.network()) {
-            retrainNetworks();
+            finishRetraining();
+            startRetraining();
         }
     }
 
@@ -251,9 +275,9 @@ public final class LearningTeam {
         retrainThreads = n;
     }
 
-    private void retrainNetworks() {
-        trained.clear();
-        metricsStale = true;
+    /** Starts filtering and retraining on copies of the tables and networks (see {@link #afterMatch}). */
+    private void startRetraining() {
+        long t0 = System.nanoTime();
         // With transfer, same-role learners hold the same merged data: the first of each role
         // trains, and the others get a copy of his network.
         List<Learner> own = new ArrayList<>();
@@ -272,45 +296,74 @@ public final class LearningTeam {
             }
         }
         List<Callable<Retrained>> tasks = new ArrayList<>();
+        int match = matchesTrained;
         for (Learner l : own) {
-            tasks.add(() -> retrain(l));
+            // Copied here, on this thread: the next match changes the table, and plays the network.
+            QTable data = l.table.copy();
+            Network start = l.network == null ? null : l.network.copy();
+            tasks.add(() -> retrain(l, data, start, match));
         }
-        for (Retrained r : Parallel.all(retrainThreads, tasks)) {
-            filterNanos += r.filterNanos();
-            networkNanos += r.networkNanos();
-            if (r.examples() != null) {
-                trained.add(new Trained(r.learner().network, r.examples()));
+        retraining = new Retraining(Parallel.start(retrainThreads, tasks), twinOf);
+        retrainWaitNanos += System.nanoTime() - t0;
+    }
+
+    /**
+     * Waits for the retraining started after the last training match, if any, and gives the
+     * learners its networks. Whatever reads the networks as trained (a model being saved, an
+     * evaluation, MAE and agreement) calls this first; {@link #policies} does.
+     */
+    public void finishRetraining() {
+        if (retraining == null) {
+            return;
+        }
+        long t0 = System.nanoTime();
+        Retraining r = retraining;
+        retraining = null;
+        List<Retrained> results = r.jobs().join();
+        retrainWaitNanos += System.nanoTime() - t0;
+        trained.clear();
+        metricsStale = true;
+        for (Retrained done : results) {
+            filterNanos += done.filterNanos();
+            networkNanos += done.networkNanos();
+            if (done.network() != null) {
+                done.learner().network = done.network();
+                trained.add(new Trained(done.network(), done.examples()));
             }
         }
         for (int i = 0; i < learners.size(); i++) {
-            Learner twin = twinOf[i];
+            Learner twin = r.twinOf()[i];
             if (twin != null) {
                 learners.get(i).network = twin.network == null ? null : twin.network.copy();
             }
         }
     }
 
-    /** What retraining one learner's network did: its examples (null if none) and its times. */
-    private record Retrained(Learner learner, Examples examples, long filterNanos, long networkNanos) {}
+    /** A retraining under way: its jobs, and for each learner the one whose network he copies, if any. */
+    private record Retraining(Parallel.Running<Retrained> jobs, Learner[] twinOf) {}
 
-    /** Filters one learner's data into a training set and retrains his network on it. */
-    private Retrained retrain(Learner l) {
+    /** What retraining one learner's network gave: the network and its examples (null if none) and the times. */
+    private record Retrained(Learner learner, Network network, Examples examples, long filterNanos,
+                             long networkNanos) {}
+
+    /**
+     * Filters a copy of one learner's data into a training set and retrains a copy of his network
+     * on it (a new network on his first retraining), on a worker thread.
+     */
+    private Retrained retrain(Learner l, QTable data, Network start, int match) {
         long t0 = System.nanoTime();
-        TrainingSet set = TrainingSet.build(l.table);
+        TrainingSet set = TrainingSet.build(data);
         long t1 = System.nanoTime();
         if (set.size() == 0) {
-            return new Retrained(l, null, t1 - t0, 0);
+            return new Retrained(l, null, null, t1 - t0, 0);
         }
-        if (l.network == null) {
-            l.network = new Network(Inputs.COUNT, HIDDEN, Action.COUNT,
-                    new SplittableRandom(Seeds.derive(seed, Seeds.of("network-init"), l.slot)));
-        }
+        Network net = start != null ? start : new Network(Inputs.COUNT, HIDDEN, Action.COUNT,
+                new SplittableRandom(Seeds.derive(seed, Seeds.of("network-init"), l.slot)));
         Examples ex = new Examples(set);
-        SplittableRandom rng = new SplittableRandom(Seeds.derive(seed, Seeds.of("network-train"),
-                matchesTrained, l.slot));
-        Trainer.defaults().trainSampled(l.network, ex.inputs, ex.targets, ex.masks, set.stateVisits(),
+        SplittableRandom rng = new SplittableRandom(Seeds.derive(seed, Seeds.of("network-train"), match, l.slot));
+        Trainer.defaults().trainSampled(net, ex.inputs, ex.targets, ex.masks, set.stateVisits(),
                 RETRAIN_STEPS, rng);
-        return new Retrained(l, ex, t1 - t0, System.nanoTime() - t1);
+        return new Retrained(l, net, ex, t1 - t0, System.nanoTime() - t1);
     }
 
     /** A network of the last retraining and the set it was trained on. */
@@ -340,6 +393,7 @@ public final class LearningTeam {
      * match would cost as much as the training.
      */
     private void measure() {
+        finishRetraining();
         if (!metricsStale) {
             return;
         }
@@ -368,6 +422,14 @@ public final class LearningTeam {
     /** Time spent filtering training sets, in this process (added over retraining threads). */
     public long filterNanos() {
         return filterNanos;
+    }
+
+    /**
+     * Wall time the between-match work spent on the networks while no match was played: copying
+     * the tables and networks for a retraining, and waiting for the one before to finish.
+     */
+    public long retrainWaitNanos() {
+        return retrainWaitNanos;
     }
 
     /** Time spent on the networks' back-propagation, in this process (added over retraining threads). */

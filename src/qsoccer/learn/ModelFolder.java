@@ -48,6 +48,7 @@ public final class ModelFolder {
      * the moves. One save at a time per folder.
      */
     public static void save(LearningTeam team, Path dir) {
+        team.finishRetraining();
         try {
             Files.createDirectories(dir);
         } catch (IOException e) {

@@ -19,12 +19,13 @@ public final class TrainingRun {
 
     /**
      * One training match: the team (home, exploring) against the rule team (away) on {@code seed},
-     * learning as it plays, then the between-match work (transfer, filter, networks).
+     * learning as it plays, then the between-match work (transfer, filter, networks), whose
+     * retraining goes on while the next training match is played (see {@link LearningTeam#afterMatch}).
      */
     public static MatchReport trainOne(LearningTeam team, TeamSheet opponentSheet, long seed, double minutes) {
         double eps = ExplorePolicy.scheduledEpsilon(team.matchesTrained());
         Policy[] all = new Policy[Match.PLAYERS];
-        System.arraycopy(team.policies(eps, false), 0, all, 0, Match.TEAM_SIZE);
+        System.arraycopy(team.playingPolicies(eps, false), 0, all, 0, Match.TEAM_SIZE);
         Policy rule = new RulePolicy();
         for (int i = Match.TEAM_SIZE; i < Match.PLAYERS; i++) {
             all[i] = rule;

@@ -13,8 +13,10 @@ import qsoccer.action.Action;
 import qsoccer.knowledge.QTable;
 import qsoccer.match.Role;
 import qsoccer.match.TeamSheet;
+import qsoccer.nn.Network;
 import qsoccer.policy.Decision;
 import qsoccer.policy.Policy;
+import qsoccer.policy.RandomPolicy;
 
 /** The between-match work of a learning team, and its model folder. */
 class LearningTeamTest {
@@ -130,6 +132,54 @@ class LearningTeamTest {
             QTable q = back.learner(l.slot).table();
             assertEquals(l.table.data(), q.data());
             assertTrue(l.network().sameWeights(back.learner(l.slot).network()));
+        }
+    }
+
+    @Test
+    void theNextMatchPlaysTheNetworksOfTheRetrainingBeforeWhileTheNewOneRuns() {
+        // The same experience for both teams; the reference waits for each retraining at once.
+        LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
+        LearningTeam ref = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
+        Network[] afterFirst = new Network[t.learners().size()];
+        for (int match = 1; match <= 3; match++) {
+            Teams.fillRandomly(t, new SplittableRandom(match), 200);
+            Teams.fillRandomly(ref, new SplittableRandom(match), 200);
+            t.afterMatch();
+            ref.afterMatch();
+            ref.finishRetraining();
+            for (int i = 0; i < t.learners().size(); i++) {
+                Network playing = t.learners().get(i).network();
+                if (match == 1) {
+                    // The first retraining is still under way: the next match plays untrained.
+                    assertEquals(null, playing, "match 1");
+                    assertTrue(t.playingPolicies(0, false)[t.learners().get(i).slot] instanceof RandomPolicy);
+                } else {
+                    // The networks of the match before, exactly as the reference had them then.
+                    assertTrue(playing.sameWeights(afterFirst[i]), "match " + match + ", learner " + i);
+                }
+                afterFirst[i] = ref.learners().get(i).network().copy();
+            }
+        }
+        // Waiting for the retraining gives the newest networks: the chain of weights is the
+        // reference's, only the match that plays each of them comes one later.
+        t.finishRetraining();
+        for (int i = 0; i < t.learners().size(); i++) {
+            assertTrue(t.learners().get(i).network().sameWeights(ref.learners().get(i).network()));
+        }
+        assertEquals(ref.mae(), t.mae());
+        assertEquals(ref.agreement(), t.agreement());
+    }
+
+    @Test
+    void savingWaitsForTheRetrainingUnderWay() throws Exception {
+        LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
+        Teams.fillRandomly(t, new SplittableRandom(4), 200);
+        t.afterMatch();
+        Path dir = tmp.resolve("saved-at-once");
+        ModelFolder.save(t, dir);
+        LearningTeam back = ModelFolder.load(dir, TeamSheet.defaultHome());
+        for (Learner l : t.learners()) {
+            assertTrue(back.learner(l.slot).network().sameWeights(l.network()), "slot " + l.slot);
         }
     }
 
