@@ -32,12 +32,14 @@ final class TrainCommand implements Command {
     public String help() {
         return """
             usage: train --variant V --model DIR [--matches N] [--seed N] [--minutes M]
-                         [--threads N] [--quiet]
+                         [--threads N] [--lockstep] [--quiet]
 
             Trains 10 learners (the keeper plays by the rules) against the rule-based
             team, learning as they play, and writes the model folder DIR
             (manifest.properties, experience-<number>.csv, network-<number>.txt).
             If DIR already holds a model of the same variant, training continues from it.
+            With a network, each retraining runs while the next match is played, which
+            plays the networks of the retraining before; the saved model has the newest.
 
               --variant V   proposed, decomposition, transfer, plain, or switches joined
                             by '+': decompose, transfer, network (e.g. decompose+network)
@@ -45,16 +47,19 @@ final class TrainCommand implements Command {
               --matches N   training matches (default 30)
               --seed N      the run's seed (default 1)
               --minutes M   simulated minutes per match (default 10)
-              --threads N   networks retrained at once, beside the match being played
-                            (default: one fewer than the cores, at least 1); the model
-                            does not depend on it
+              --threads N   networks retrained at once (default: one fewer than the
+                            cores, at least 1, so that one plays the next match; all
+                            cores with --lockstep); the model does not depend on it
+              --lockstep    retrain before the next match, not while it is played
+                            (then match k+1 plays the networks of match k rather than
+                            k-1, as in an experiment and the thesis; slower)
             """;
     }
 
     @Override
     public int run(String[] args, PrintStream out, PrintStream err) {
         Options o = Options.parse(name(), args, Set.of("variant", "model", "matches", "seed", "minutes", "threads"),
-                Set.of("quiet"));
+                Set.of("quiet", "lockstep"));
         o.noPositional();
         if (!o.has("variant")) {
             throw new BadInputException("--variant is required (see train --help)");
@@ -99,9 +104,12 @@ final class TrainCommand implements Command {
         } else {
             team = new LearningTeam(variant, home, seed);
         }
-        // One core plays the next match while the others retrain (see LearningTeam.afterMatch).
-        int threads = (int) o.integer("threads", Math.max(1, Runtime.getRuntime().availableProcessors() - 1), 1, 1024);
+        // Overlapped, one core plays the next match while the others retrain (LearningTeam.afterMatch).
+        boolean lockstep = o.flag("lockstep");
+        int cores = Runtime.getRuntime().availableProcessors();
+        int threads = (int) o.integer("threads", lockstep ? cores : Math.max(1, cores - 1), 1, 1024);
         team.retrainThreads(threads);
+        team.overlapRetraining(!lockstep);
         Progress progress = new Progress(err, o.flag("quiet"));
         int gf = 0;
         int ga = 0;
@@ -134,14 +142,14 @@ final class TrainCommand implements Command {
                 out.printf(Locale.ROOT, "network: mae %.4f, agreement %.4f%n", team.mae(), team.agreement());
             }
         }
-        // Filter and network times are work on the retraining threads, most of it done while the
-        // next match was played; the wait is what the run spent on them with no match going on.
+        // Filter and network times are work on the retraining threads (overlapped, most of it
+        // while the next match was played); the wait is what the run spent on them in between.
         if (variant.network()) {
             out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s,"
-                    + " waiting for the networks %.1f s); filter %.1f s and network %.1f s of work on up to %d"
-                    + " %s, beside the matches%n", simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9,
+                    + " %s %.1f s); filter %.1f s and network %.1f s of work on up to %d %s%s%n", simNanos / 1e9,
+                    learnNanos / 1e9, team.transferNanos() / 1e9, lockstep ? "networks" : "waiting for the networks",
                     team.retrainWaitNanos() / 1e9, team.filterNanos() / 1e9, team.networkNanos() / 1e9, threads,
-                    threads == 1 ? "thread" : "threads");
+                    threads == 1 ? "thread" : "threads", lockstep ? "" : ", beside the matches");
         } else {
             out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s)%n",
                     simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9);

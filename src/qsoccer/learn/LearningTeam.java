@@ -60,6 +60,7 @@ public final class LearningTeam {
     private long networkNanos;
     private long retrainWaitNanos;
     private int retrainThreads = 1;
+    private boolean overlap;
     // The retraining started after the last training match, running while the next is played.
     private Retraining retraining;
     // The team's union of data is costly to count over 100,000+ entries and changes only
@@ -179,17 +180,16 @@ public final class LearningTeam {
     /**
      * After a training match: with transfer, same-role learners merge their experience and each
      * continues from the merged data; then, with the network switch, the training set is filtered
-     * (per role with transfer, per player without) and each network is retrained offline.
+     * (per role with transfer, per player without) and each network is retrained offline, on
+     * copies of the tables and networks, on up to {@link #retrainThreads} threads.
      *
-     * <p>The retraining runs on other threads and this returns once it has started: the filter
-     * reads a copy of the tables, and the back-propagation a copy of the networks. The next
-     * training match is played meanwhile with the networks as they are, those of the retraining
-     * before (started after the match before this one, and waited for here). So within a run of
-     * training matches, match {@code k+1} plays the networks retrained after match {@code k-1},
-     * a lag of one match, as actor-learner designs have; the first match after
-     * {@link #finishRetraining} plays the newest. The lag is fixed, so results do not depend on
-     * threads or timing; measured over 24 training seeds (30 matches, evaluated on the 50 matches
-     * of seed 7) it made no difference to the play: -2.43 goals per match against -2.49 without.
+     * <p>In lockstep (the default) this returns once the retraining is done, and the next match
+     * plays the new networks, as the thesis has it. With {@link #overlapRetraining} it returns
+     * once the retraining has started: the next training match is played meanwhile with the
+     * networks as they are, those of the retraining before (waited for here). So match
+     * {@code k+1} plays the networks retrained after match {@code k-1}, a lag of one match, as
+     * actor-learner designs have; the first match after {@link #finishRetraining} plays the
+     * newest. The lag is fixed, so results do not depend on threads or timing.
      */
     public void afterMatch() {
         countedKnowledge = -1;
@@ -211,6 +211,9 @@ public final class LearningTeam {
         if (variant.network()) {
             finishRetraining();
             startRetraining();
+            if (!overlap) {
+                finishRetraining();
+            }
         }
     }
 
@@ -276,6 +279,19 @@ public final class LearningTeam {
     }
 
     /** Starts filtering and retraining on copies of the tables and networks (see {@link #afterMatch}). */
+    /**
+     * Lets each retraining run while the next training match is played, which then plays the
+     * networks of the retraining before (see {@link #afterMatch}); off by default. The
+     * {@code train} command turns it on, since one core plays while the others retrain; an
+     * experiment keeps lockstep, since its jobs already keep every core busy, so the lag would
+     * buy no time there. Measured (30 training matches, the 50 evaluation matches of seed 7,
+     * 24 training seeds): -2.43 goals per match with the lag, -2.49 without; in the default
+     * experiment's setting (8 seeds, 70 matches) -2.73 against -2.40, a spread about as wide.
+     */
+    public void overlapRetraining(boolean on) {
+        overlap = on;
+    }
+
     private void startRetraining() {
         long t0 = System.nanoTime();
         // With transfer, same-role learners hold the same merged data: the first of each role
@@ -426,7 +442,8 @@ public final class LearningTeam {
 
     /**
      * Wall time the between-match work spent on the networks while no match was played: copying
-     * the tables and networks for a retraining, and waiting for the one before to finish.
+     * the tables and networks for a retraining and waiting for a retraining to finish (in
+     * lockstep, the whole of it).
      */
     public long retrainWaitNanos() {
         return retrainWaitNanos;

@@ -55,6 +55,33 @@ class LearningCommandsTest {
     }
 
     @Test
+    void trainOverlapsTheRetrainingUnlessInLockstepAndThreadsChangeNothing() throws IOException {
+        String[] base = {"train", "--variant", "proposed", "--matches", "3", "--minutes", "0.5", "--quiet"};
+        Path one = tmp.resolve("one");
+        Path two = tmp.resolve("two");
+        Path lock = tmp.resolve("lock");
+        CliRunner a = CliRunner.run(concat(base, "--threads", "1", "--model", one.toString()));
+        CliRunner b = CliRunner.run(concat(base, "--threads", "2", "--model", two.toString()));
+        CliRunner c = CliRunner.run(concat(base, "--lockstep", "--model", lock.toString()));
+        for (CliRunner r : new CliRunner[] {a, b, c}) {
+            assertEquals(0, r.code, r.err);
+        }
+        assertTrue(a.out.contains("waiting for the networks") && a.out.contains("beside the matches"), a.out);
+        assertTrue(c.out.contains("(transfer") && !c.out.contains("beside the matches"), c.out);
+        String net = "network-9.txt";
+        assertEquals(Files.readString(one.resolve(net)), Files.readString(two.resolve(net)), "threads");
+        // Overlapped, the second match plays the untrained team while the first retraining runs;
+        // in lockstep it plays the new networks, so the experience and the networks differ.
+        assertFalse(Files.readString(one.resolve(net)).equals(Files.readString(lock.resolve(net))));
+    }
+
+    private static String[] concat(String[] a, String... b) {
+        String[] out = java.util.Arrays.copyOf(a, a.length + b.length);
+        System.arraycopy(b, 0, out, a.length, b.length);
+        return out;
+    }
+
+    @Test
     void evaluatePolicies() {
         CliRunner r = CliRunner.run("evaluate", "--policy", "random", "--matches", "2", "--minutes", "0.5");
         assertEquals(0, r.code, r.err);

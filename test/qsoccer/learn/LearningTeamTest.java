@@ -136,9 +136,11 @@ class LearningTeamTest {
     }
 
     @Test
-    void theNextMatchPlaysTheNetworksOfTheRetrainingBeforeWhileTheNewOneRuns() {
-        // The same experience for both teams; the reference waits for each retraining at once.
+    void overlappedTheNextMatchPlaysTheNetworksOfTheRetrainingBefore() {
+        // The same experience for both teams; the reference retrains in lockstep, so its
+        // networks are the new ones as soon as afterMatch returns.
         LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
+        t.overlapRetraining(true);
         LearningTeam ref = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
         Network[] afterFirst = new Network[t.learners().size()];
         for (int match = 1; match <= 3; match++) {
@@ -146,7 +148,6 @@ class LearningTeamTest {
             Teams.fillRandomly(ref, new SplittableRandom(match), 200);
             t.afterMatch();
             ref.afterMatch();
-            ref.finishRetraining();
             for (int i = 0; i < t.learners().size(); i++) {
                 Network playing = t.learners().get(i).network();
                 if (match == 1) {
@@ -173,6 +174,7 @@ class LearningTeamTest {
     @Test
     void savingWaitsForTheRetrainingUnderWay() throws Exception {
         LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
+        t.overlapRetraining(true);
         Teams.fillRandomly(t, new SplittableRandom(4), 200);
         t.afterMatch();
         Path dir = tmp.resolve("saved-at-once");

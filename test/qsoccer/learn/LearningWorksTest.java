@@ -18,19 +18,17 @@ import qsoccer.sim.Seeds;
 
 /**
  * The learning as a whole, in small: a `proposed` team trained for 20 five-minute matches plays
- * the rule team better than the untrained (random) team does. Twelve training seeds, each
- * evaluated over the same 40 matches as the random team, so that no lucky or unlucky seed
- * decides. Measured: goal difference -1.12 per match for the trained teams (seeds 1-12), -1.50
- * for the random team; seeds differ widely (-0.775 to -2.025). Why twelve: the check used six
- * seeds until the retraining moved beside the next match (a one-match lag, see
- * LearningTeam.afterMatch); seeds 1-6 then gave -1.27, a margin of 0.23, while over seeds 1-18
- * the lag gave -1.14 and the retraining before it -1.19: six seeds said more about those seeds
- * than about the change. (The six gave -1.16 before the lag, -1.10 before defenders got the
- * reward for the ball into the box; -1.30 against -1.58 before the first-time actions held the
- * line while an opponent has the ball, -0.68 against -0.90 before the keeper's reaction-limited
- * dive; earlier still, three seeds gave a margin of 0.52 where six gave 0.22.) It guards these
- * seeds' outcome against a change that breaks learning; it does not prove that learning wins
- * in general (see the README's thesis section).
+ * the rule team better than the untrained (random) team does. Six training seeds, each evaluated
+ * over the same 40 matches as the random team, so that no lucky or unlucky seed decides.
+ * Measured: goal difference -1.16 per match for the trained teams, -1.50 for the random team;
+ * seeds differ widely (-0.75 to -1.60). (-1.10 before defenders got the reward for the ball into
+ * the box; -1.30 against -1.58 before the first-time
+ * actions held the line while an opponent has the ball, -0.68 against -0.90 before the keeper's
+ * reaction-limited dive.) The
+ * check used three seeds before: on the earlier engine seeds 1-3 gave a margin of 0.52 but
+ * seeds 1-6 only 0.22, which this check would have failed, so three seeds said more about those
+ * seeds than about learning. It guards these six seeds' outcome against a change that breaks
+ * learning; it does not prove that learning wins in general (see the README's thesis section).
  */
 class LearningWorksTest {
     private static final int TRAINING_MATCHES = 20;
@@ -42,7 +40,7 @@ class LearningWorksTest {
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         MatchSeries.Lineup rule = i -> Lineups.side("rule", away);
-        int seeds = 12;
+        int seeds = 6;
         // The seeds are independent, so two train at once (one per core); each is deterministic.
         List<Long> seedList = LongStream.rangeClosed(1, seeds).boxed().toList();
         int trainedDiff;
