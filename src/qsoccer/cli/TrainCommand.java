@@ -146,10 +146,12 @@ final class TrainCommand implements Command {
         // while the next match was played); the wait is what the run spent on them in between.
         if (variant.network()) {
             out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s,"
-                    + " %s %.1f s); filter %.1f s and network %.1f s of work on up to %d %s%s%n", simNanos / 1e9,
+                    + " %s %.1f s); filter %.1f s and network %.1f s of work %s%n", simNanos / 1e9,
                     learnNanos / 1e9, team.transferNanos() / 1e9, lockstep ? "networks" : "waiting for the networks",
-                    team.retrainWaitNanos() / 1e9, team.filterNanos() / 1e9, team.networkNanos() / 1e9, threads,
-                    threads == 1 ? "thread" : "threads", lockstep ? "" : ", beside the matches");
+                    team.retrainWaitNanos() / 1e9, team.filterNanos() / 1e9, team.networkNanos() / 1e9,
+                    lockstep ? "on up to " + threads + (threads == 1 ? " thread" : " threads")
+                            : "on " + threads + (threads == 1 ? " thread" : " threads")
+                                    + " beside the matches, and this one between them");
         } else {
             out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s)%n",
                     simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9);

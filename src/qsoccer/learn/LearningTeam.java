@@ -266,10 +266,12 @@ public final class LearningTeam {
     }
 
     /**
-     * Lets the networks of a retraining train on up to {@code n} threads at once (default 1). Each
-     * network draws from its own seeded stream and reads only its own learner's data, so the
-     * result is the same on any number; only the wall-clock time changes. An experiment leaves
-     * it at 1, since it already runs a job per core.
+     * Lets the networks of a retraining train on up to {@code n} threads at once (default 1): in
+     * lockstep the calling thread and {@code n-1} others; overlapped, {@code n} others beside the
+     * match, and the calling thread too once it waits. Each network draws from its own seeded
+     * stream and reads only its own learner's data, so the result is the same on any number;
+     * only the wall-clock time changes. An experiment leaves it at 1, since it already runs a
+     * job per core.
      */
     public void retrainThreads(int n) {
         if (n < 1) {
@@ -319,7 +321,9 @@ public final class LearningTeam {
             Network start = l.network == null ? null : l.network.copy();
             tasks.add(() -> retrain(l, data, start, match));
         }
-        retraining = new Retraining(Parallel.start(retrainThreads, tasks), twinOf);
+        // In lockstep this thread joins at once and is one of the retraining threads; overlapped,
+        // it plays the next match first and then helps with what is left.
+        retraining = new Retraining(Parallel.start(overlap ? retrainThreads : retrainThreads - 1, tasks), twinOf);
         retrainWaitNanos += System.nanoTime() - t0;
     }
 

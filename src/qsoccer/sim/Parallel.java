@@ -6,52 +6,67 @@ import java.util.concurrent.Callable;
 import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
-import java.util.concurrent.Future;
+import java.util.concurrent.FutureTask;
 
 /** Runs independent tasks on a fixed pool and returns their results in task order. */
 public final class Parallel {
     private Parallel() {}
 
-    /** The results of {@code tasks}, in order; a task's runtime exception is rethrown as it was. */
+    /**
+     * The results of {@code tasks}, in order, run on up to {@code threads} threads, the caller
+     * being one of them; a task's runtime exception is rethrown as it was.
+     */
     public static <T> List<T> all(int threads, List<Callable<T>> tasks) {
-        return start(threads, tasks).join();
+        return start(threads - 1, tasks).join();
     }
 
     /**
-     * Starts {@code tasks} on a pool of their own and returns at once; {@link Running#join} waits
-     * for them. The pool's threads are daemons and end with the last task, so a run that stops
-     * early leaves nothing behind to keep the JVM alive.
+     * Starts {@code tasks} on a pool of {@code threads} threads of their own (none if 0) and
+     * returns at once; {@link Running#join} waits for them, running itself every task no pool
+     * thread has started yet, so a caller that joins early helps instead of idling. The pool's
+     * threads are daemons and end with the last task, so a run that stops early leaves nothing
+     * behind to keep the JVM alive.
      */
     public static <T> Running<T> start(int threads, List<Callable<T>> tasks) {
-        ExecutorService pool = Executors.newFixedThreadPool(Math.max(1, Math.min(threads, tasks.size())), r -> {
-            Thread t = new Thread(r, "qsoccer-worker");
-            t.setDaemon(true);
-            return t;
-        });
-        List<Future<T>> fs = new ArrayList<>();
-        try {
-            for (Callable<T> t : tasks) {
-                fs.add(pool.submit(t));
+        List<FutureTask<T>> fs = new ArrayList<>();
+        for (Callable<T> t : tasks) {
+            fs.add(new FutureTask<>(t));
+        }
+        int n = Math.min(threads, fs.size());
+        if (n > 0) {
+            ExecutorService pool = Executors.newFixedThreadPool(n, r -> {
+                Thread t = new Thread(r, "qsoccer-worker");
+                t.setDaemon(true);
+                return t;
+            });
+            try {
+                for (FutureTask<T> f : fs) {
+                    pool.execute(f);
+                }
+            } finally {
+                pool.shutdown();
             }
-        } finally {
-            pool.shutdown();
         }
         return new Running<>(fs);
     }
 
     /** Tasks started by {@link #start}, whose results {@link #join} waits for. */
     public static final class Running<T> {
-        private final List<Future<T>> futures;
+        private final List<FutureTask<T>> tasks;
 
-        private Running(List<Future<T>> futures) {
-            this.futures = futures;
+        private Running(List<FutureTask<T>> tasks) {
+            this.tasks = tasks;
         }
 
         /** The results in task order, once all are done; a task's runtime exception is rethrown as it was. */
         public List<T> join() {
             try {
+                // A task already started or done makes run() return at once: each runs once.
+                for (FutureTask<T> f : tasks) {
+                    f.run();
+                }
                 List<T> out = new ArrayList<>();
-                for (Future<T> f : futures) {
+                for (FutureTask<T> f : tasks) {
                     out.add(f.get());
                 }
                 return out;
@@ -68,7 +83,7 @@ public final class Parallel {
                 }
                 throw new IllegalStateException(c);
             } finally {
-                for (Future<T> f : futures) {
+                for (FutureTask<T> f : tasks) {
                     f.cancel(true);
                 }
             }
