@@ -286,9 +286,12 @@ public final class LearningTeam {
      * networks of the retraining before (see {@link #afterMatch}); off by default. The
      * {@code train} command turns it on, since one core plays while the others retrain; an
      * experiment keeps lockstep, since its jobs already keep every core busy, so the lag would
-     * buy no time there. Measured (30 training matches, the 50 evaluation matches of seed 7,
-     * 24 training seeds): -2.43 goals per match with the lag, -2.49 without; in the default
-     * experiment's setting (8 seeds, 70 matches) -2.73 against -2.40, a spread about as wide.
+     * buy no time there. Measured, goals per match with the lag against without: 30 training
+     * matches then the 50 evaluation matches of seed 7, 24 training seeds, -2.43 against -2.49;
+     * 20 five-minute matches then 40 evaluation matches, 18 seeds, -1.14 against -1.19; the
+     * default experiment's `proposed` jobs (70 matches, over its blocks, 16 seeds from run seeds
+     * 1 and 2) -2.68 against -2.45. No difference in the first two; in the third the lag is
+     * behind by 0.23 with a standard error of 0.13 (paired by seed), not clear but a lean.
      */
     public void overlapRetraining(boolean on) {
         overlap = on;
