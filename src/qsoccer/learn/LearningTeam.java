@@ -180,16 +180,17 @@ public final class LearningTeam {
     /**
      * After a training match: with transfer, same-role learners merge their experience and each
      * continues from the merged data; then, with the network switch, the training set is filtered
-     * (per role with transfer, per player without) and each network is retrained offline, on
-     * copies of the tables and networks, on up to {@link #retrainThreads} threads.
+     * (per role with transfer, per player without) and each network is retrained offline, on up
+     * to {@link #retrainThreads} threads.
      *
      * <p>In lockstep (the default) this returns once the retraining is done, and the next match
      * plays the new networks, as the thesis has it. With {@link #overlapRetraining} it returns
-     * once the retraining has started: the next training match is played meanwhile with the
-     * networks as they are, those of the retraining before (waited for here). So match
-     * {@code k+1} plays the networks retrained after match {@code k-1}, a lag of one match, as
-     * actor-learner designs have; the first match after {@link #finishRetraining} plays the
-     * newest. The lag is fixed, so results do not depend on threads or timing.
+     * once the retraining has started on copies of the tables and networks: the next training
+     * match is played meanwhile with the networks as they are, those of the retraining before
+     * (waited for here). So match {@code k+1} plays the networks retrained after match
+     * {@code k-1}, a lag of one match, as actor-learner designs have; the first match after
+     * {@link #finishRetraining} plays the newest. The lag is fixed, so results do not depend on
+     * threads or timing.
      */
     public void afterMatch() {
         countedKnowledge = -1;
@@ -280,7 +281,7 @@ public final class LearningTeam {
         retrainThreads = n;
     }
 
-    /** Starts filtering and retraining on copies of the tables and networks (see {@link #afterMatch}). */
+    /** Starts filtering and retraining (overlapped, on copies of the tables and networks; see {@link #afterMatch}). */
     /**
      * Lets each retraining run while the next training match is played, which then plays the
      * networks of the retraining before (see {@link #afterMatch}); off by default. The
@@ -319,9 +320,10 @@ public final class LearningTeam {
         List<Callable<Retrained>> tasks = new ArrayList<>();
         int match = matchesTrained;
         for (Learner l : own) {
-            // Copied here, on this thread: the next match changes the table, and plays the network.
-            QTable data = l.table.copy();
-            Network start = l.network == null ? null : l.network.copy();
+            // Overlapped, copied here, on this thread: the next match changes the table, and plays
+            // the network. In lockstep nothing else touches them until the retraining is done.
+            QTable data = overlap ? l.table.copy() : l.table;
+            Network start = l.network == null ? null : overlap ? l.network.copy() : l.network;
             tasks.add(() -> retrain(l, data, start, match));
         }
         // In lockstep this thread joins at once and is one of the retraining threads; overlapped,
