@@ -281,7 +281,6 @@ public final class LearningTeam {
         retrainThreads = n;
     }
 
-    /** Starts filtering and retraining (overlapped, on copies of the tables and networks; see {@link #afterMatch}). */
     /**
      * Lets each retraining run while the next training match is played, which then plays the
      * networks of the retraining before (see {@link #afterMatch}); off by default. The
@@ -298,6 +297,7 @@ public final class LearningTeam {
         overlap = on;
     }
 
+    /** Starts filtering and retraining (overlapped, on copies of the tables and networks; see {@link #afterMatch}). */
     private void startRetraining() {
         long t0 = System.nanoTime();
         // With transfer, same-role learners hold the same merged data: the first of each role
@@ -372,8 +372,8 @@ public final class LearningTeam {
                              long networkNanos) {}
 
     /**
-     * Filters a copy of one learner's data into a training set and retrains a copy of his network
-     * on it (a new network on his first retraining), on a worker thread.
+     * Filters one learner's data (overlapped, a copy of it) into a training set and retrains
+     * {@code start} on it, his network (overlapped, a copy), or a new one on his first retraining.
      */
     private Retrained retrain(Learner l, QTable data, Network start, int match) {
         long t0 = System.nanoTime();

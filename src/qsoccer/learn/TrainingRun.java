@@ -19,8 +19,8 @@ public final class TrainingRun {
 
     /**
      * One training match: the team (home, exploring) against the rule team (away) on {@code seed},
-     * learning as it plays, then the between-match work (transfer, filter, networks), whose
-     * retraining goes on while the next training match is played (see {@link LearningTeam#afterMatch}).
+     * learning as it plays, then the between-match work (transfer, filter, networks; overlapped,
+     * the retraining goes on while the next training match is played: {@link LearningTeam#afterMatch}).
      */
     public static MatchReport trainOne(LearningTeam team, TeamSheet opponentSheet, long seed, double minutes) {
         double eps = ExplorePolicy.scheduledEpsilon(team.matchesTrained());
