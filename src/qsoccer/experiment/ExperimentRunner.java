@@ -242,6 +242,9 @@ public final class ExperimentRunner {
             ModelFolder.recover(state);
             LearningTeam team = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
                     ? ModelFolder.load(state, home) : new LearningTeam(variant, home, runSeed());
+            // Cores the jobs leave idle (fewer threads than cores) retrain the networks; the
+            // result is the same on any number.
+            team.retrainThreads(Math.max(1, Runtime.getRuntime().availableProcessors() / threads));
             // A resumed team must be the one this job saved, not a model copied in by hand.
             String foreign = !team.variant().equals(variant) ? "a " + team.variant().name() + " model"
                     : team.seed() != runSeed() ? "a model of another seed (" + team.seed() + ")"

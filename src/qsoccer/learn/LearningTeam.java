@@ -271,8 +271,8 @@ public final class LearningTeam {
      * lockstep the calling thread and {@code n-1} others; overlapped, {@code n} others beside the
      * match, and the calling thread too once it waits. Each network draws from its own seeded
      * stream and reads only its own learner's data, so the result is the same on any number;
-     * only the wall-clock time changes. An experiment leaves it at 1, since it already runs a
-     * job per core.
+     * only the wall-clock time changes. An experiment gives each job the cores its threads
+     * leave over: 1 when it runs a job per core.
      */
     public void retrainThreads(int n) {
         if (n < 1) {
