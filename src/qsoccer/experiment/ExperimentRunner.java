@@ -115,7 +115,12 @@ public final class ExperimentRunner {
             if (Folders.holdsAnything(out, "--out")) {
                 throw new BadInputException("--out: " + out + " is not empty and holds no experiment; use another --out");
             }
-            AtomicFiles.writeText(args, w -> w.append(want));
+            try {
+                AtomicFiles.writeText(args, w -> w.append(want));
+            } catch (BadInputException e) {
+                // The first file the run writes: a folder that cannot be written shows here.
+                throw new BadInputException("--out: " + e.getMessage());
+            }
         }
     }
 

@@ -78,6 +78,8 @@ class MatchCommandTest {
                 "--trace: cannot write /proc/no-such-dir/t.csv");
         expectUserError(CliRunner.run("match", "--minutes", "0.1", "--replay", "/proc/no-such-dir/r.qsr"),
                 "--replay: ");
+        expectUserError(CliRunner.run("experiment", "--quick", "--quiet", "--out", "/proc/no-such-dir/x"),
+                "--out: cannot write /proc/no-such-dir/x/experiment.properties");
     }
 
     @Test
