@@ -39,7 +39,9 @@ final class TrainCommand implements Command {
             (manifest.properties, experience-<number>.csv, network-<number>.txt).
             If DIR already holds a model of the same variant, training continues from it.
             With a network, each retraining runs while the next match is played, which
-            plays the networks of the retraining before; the saved model has the newest.
+            plays the networks of the retraining before; the saved model has the newest,
+            and the first match of a continued run plays them, so training in two runs
+            differs from training in one (with --lockstep it does not).
 
               --variant V   proposed, decomposition, transfer, plain, or switches joined
                             by '+': decompose, transfer, network (e.g. decompose+network)
@@ -47,9 +49,10 @@ final class TrainCommand implements Command {
               --matches N   training matches (default 30)
               --seed N      the run's seed (default 1)
               --minutes M   simulated minutes per match (default 10)
-              --threads N   networks retrained at once (default: one fewer than the
-                            cores, at least 1, so that one plays the next match; all
-                            cores with --lockstep); the model does not depend on it
+              --threads N   threads that retrain networks (default: one fewer than the
+                            cores, at least 1, so that one plays the next match, and
+                            joins them when it waits; all cores with --lockstep); the
+                            model does not depend on it
               --lockstep    retrain before the next match, not while it is played
                             (then match k+1 plays the networks of match k rather than
                             k-1, as in an experiment and the thesis; slower)
@@ -149,9 +152,8 @@ final class TrainCommand implements Command {
                     + " %s %.1f s); filter %.1f s and network %.1f s of work %s%n", simNanos / 1e9,
                     learnNanos / 1e9, team.transferNanos() / 1e9, lockstep ? "networks" : "waiting for the networks",
                     team.retrainWaitNanos() / 1e9, team.filterNanos() / 1e9, team.networkNanos() / 1e9,
-                    lockstep ? "on up to " + threads + (threads == 1 ? " thread" : " threads")
-                            : "on " + threads + (threads == 1 ? " thread" : " threads")
-                                    + " beside the matches, and this one between them");
+                    "on up to " + threads + (threads == 1 ? " thread" : " threads")
+                            + (lockstep ? "" : " beside the matches, and this one between them"));
         } else {
             out.printf(Locale.ROOT, "time: simulation %.1f s, learning between matches %.1f s (transfer %.1f s)%n",
                     simNanos / 1e9, learnNanos / 1e9, team.transferNanos() / 1e9);

@@ -335,9 +335,11 @@ public final class LearningTeam {
     /**
      * Waits for the retraining started after the last training match, if any, and gives the
      * learners its networks. Whatever reads the networks as trained (a model being saved, an
-     * evaluation, MAE and agreement) calls this first; {@link #policies} does.
+     * evaluation, MAE and agreement) calls this first; {@link #policies} does. Synchronized,
+     * because parallel evaluation matches call {@link #policies} from several threads at once:
+     * the first installs the networks, and the others see them installed.
      */
-    public void finishRetraining() {
+    public synchronized void finishRetraining() {
         if (retraining == null) {
             return;
         }

@@ -7,6 +7,7 @@ import java.util.concurrent.ExecutionException;
 import java.util.concurrent.ExecutorService;
 import java.util.concurrent.Executors;
 import java.util.concurrent.FutureTask;
+import java.util.concurrent.atomic.AtomicReference;
 
 /** Runs independent tasks on a fixed pool and returns their results in task order. */
 public final class Parallel {
@@ -14,7 +15,8 @@ public final class Parallel {
 
     /**
      * The results of {@code tasks}, in order, run on up to {@code threads} threads, the caller
-     * being one of them; a task's runtime exception is rethrown as it was.
+     * being one of them; the first task to fail stops the rest, and its runtime exception is
+     * rethrown as it was.
      */
     public static <T> List<T> all(int threads, List<Callable<T>> tasks) {
         return start(threads - 1, tasks).join();
@@ -28,9 +30,10 @@ public final class Parallel {
      * behind to keep the JVM alive.
      */
     public static <T> Running<T> start(int threads, List<Callable<T>> tasks) {
-        List<FutureTask<T>> fs = new ArrayList<>();
+        AtomicReference<Throwable> failure = new AtomicReference<>();
+        List<Task<T>> fs = new ArrayList<>();
         for (Callable<T> t : tasks) {
-            fs.add(new FutureTask<>(t));
+            fs.add(new Task<>(t, failure));
         }
         int n = Math.min(threads, fs.size());
         if (n > 0) {
@@ -40,33 +43,60 @@ public final class Parallel {
                 return t;
             });
             try {
-                for (FutureTask<T> f : fs) {
+                for (Task<T> f : fs) {
                     pool.execute(f);
                 }
             } finally {
                 pool.shutdown();
             }
         }
-        return new Running<>(fs);
+        return new Running<>(fs, failure);
+    }
+
+    /** A task that records the first failure among its siblings, so that the rest can stop. */
+    private static final class Task<T> extends FutureTask<T> {
+        private final AtomicReference<Throwable> failure;
+
+        Task(Callable<T> callable, AtomicReference<Throwable> failure) {
+            super(callable);
+            this.failure = failure;
+        }
+
+        @Override
+        protected void setException(Throwable t) {
+            failure.compareAndSet(null, t);
+            super.setException(t);
+        }
     }
 
     /** Tasks started by {@link #start}, whose results {@link #join} waits for. */
     public static final class Running<T> {
-        private final List<FutureTask<T>> tasks;
+        private final List<Task<T>> tasks;
+        private final AtomicReference<Throwable> failure;
 
-        private Running(List<FutureTask<T>> tasks) {
+        private Running(List<Task<T>> tasks, AtomicReference<Throwable> failure) {
             this.tasks = tasks;
+            this.failure = failure;
         }
 
-        /** The results in task order, once all are done; a task's runtime exception is rethrown as it was. */
+        /**
+         * The results in task order, once all are done. The first task to fail stops the rest:
+         * no task starts after it, and its runtime exception is rethrown as it was.
+         */
         public List<T> join() {
             try {
                 // A task already started or done makes run() return at once: each runs once.
-                for (FutureTask<T> f : tasks) {
+                for (Task<T> f : tasks) {
+                    if (failure.get() != null) {
+                        break;
+                    }
                     f.run();
                 }
                 List<T> out = new ArrayList<>();
-                for (FutureTask<T> f : tasks) {
+                for (Task<T> f : tasks) {
+                    if (failure.get() != null) {
+                        throw rethrown(failure.get());
+                    }
                     out.add(f.get());
                 }
                 return out;
@@ -74,19 +104,23 @@ public final class Parallel {
                 Thread.currentThread().interrupt();
                 throw new IllegalStateException("interrupted", e);
             } catch (ExecutionException e) {
-                Throwable c = e.getCause();
-                if (c instanceof RuntimeException re) {
-                    throw re;
-                }
-                if (c instanceof Error err) {
-                    throw err;
-                }
-                throw new IllegalStateException(c);
+                throw rethrown(e.getCause());
             } finally {
-                for (FutureTask<T> f : tasks) {
+                // Queued tasks that are cancelled never start (a no-op once all are done).
+                for (Task<T> f : tasks) {
                     f.cancel(true);
                 }
             }
+        }
+
+        private static RuntimeException rethrown(Throwable c) {
+            if (c instanceof RuntimeException re) {
+                return re;
+            }
+            if (c instanceof Error err) {
+                throw err;
+            }
+            return new IllegalStateException(c);
         }
     }
 }

@@ -68,11 +68,37 @@ class LearningCommandsTest {
         }
         assertTrue(a.out.contains("waiting for the networks") && a.out.contains("beside the matches"), a.out);
         assertTrue(c.out.contains("(transfer") && !c.out.contains("beside the matches"), c.out);
-        String net = "network-9.txt";
-        assertEquals(Files.readString(one.resolve(net)), Files.readString(two.resolve(net)), "threads");
+        assertSameFiles(one, two);
         // Overlapped, the second match plays the untrained team while the first retraining runs;
         // in lockstep it plays the new networks, so the experience and the networks differ.
+        String net = "network-9.txt";
         assertFalse(Files.readString(one.resolve(net)).equals(Files.readString(lock.resolve(net))));
+    }
+
+    @Test
+    void inLockstepTrainingInTwoRunsGivesTheModelOfOne() throws IOException {
+        String[] base = {"train", "--variant", "proposed", "--minutes", "0.5", "--quiet", "--lockstep"};
+        Path whole = tmp.resolve("whole");
+        Path parts = tmp.resolve("parts");
+        assertEquals(0, CliRunner.run(concat(base, "--matches", "3", "--model", whole.toString())).code);
+        assertEquals(0, CliRunner.run(concat(base, "--matches", "2", "--model", parts.toString())).code);
+        assertEquals(0, CliRunner.run(concat(base, "--matches", "1", "--model", parts.toString())).code);
+        assertSameFiles(whole, parts);
+    }
+
+    /** Every file of folder a is in b with the same bytes, and b has no others. */
+    private static void assertSameFiles(Path a, Path b) throws IOException {
+        List<String> names;
+        try (java.util.stream.Stream<Path> files = Files.list(a)) {
+            names = files.map(f -> f.getFileName().toString()).sorted().toList();
+        }
+        try (java.util.stream.Stream<Path> files = Files.list(b)) {
+            assertEquals(names, files.map(f -> f.getFileName().toString()).sorted().toList());
+        }
+        assertTrue(names.contains("network-9.txt") && names.contains("experience-9.csv"), names.toString());
+        for (String n : names) {
+            assertTrue(java.util.Arrays.equals(Files.readAllBytes(a.resolve(n)), Files.readAllBytes(b.resolve(n))), n);
+        }
     }
 
     private static String[] concat(String[] a, String... b) {

@@ -137,38 +137,41 @@ class LearningTeamTest {
 
     @Test
     void overlappedTheNextMatchPlaysTheNetworksOfTheRetrainingBefore() {
-        // The same experience for both teams; the reference retrains in lockstep, so its
-        // networks are the new ones as soon as afterMatch returns.
-        LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
-        t.overlapRetraining(true);
-        LearningTeam ref = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
-        Network[] afterFirst = new Network[t.learners().size()];
-        for (int match = 1; match <= 3; match++) {
-            Teams.fillRandomly(t, new SplittableRandom(match), 200);
-            Teams.fillRandomly(ref, new SplittableRandom(match), 200);
-            t.afterMatch();
-            ref.afterMatch();
-            for (int i = 0; i < t.learners().size(); i++) {
-                Network playing = t.learners().get(i).network();
-                if (match == 1) {
-                    // The first retraining is still under way: the next match plays untrained.
-                    assertEquals(null, playing, "match 1");
-                    assertTrue(t.playingPolicies(0, false)[t.learners().get(i).slot] instanceof RandomPolicy);
-                } else {
-                    // The networks of the match before, exactly as the reference had them then.
-                    assertTrue(playing.sameWeights(afterFirst[i]), "match " + match + ", learner " + i);
+        // With transfer three networks (one per role, copied to twins); without, ten.
+        for (Variant v : new Variant[] {Variant.PROPOSED, Variant.parse("decompose+network")}) {
+            // The same experience for both teams; the reference retrains in lockstep, so its
+            // networks are the new ones as soon as afterMatch returns.
+            LearningTeam t = new LearningTeam(v, TeamSheet.defaultHome(), 3);
+            t.overlapRetraining(true);
+            LearningTeam ref = new LearningTeam(v, TeamSheet.defaultHome(), 3);
+            Network[] before = new Network[t.learners().size()];
+            for (int match = 1; match <= 3; match++) {
+                Teams.fillRandomly(t, new SplittableRandom(match), 200);
+                Teams.fillRandomly(ref, new SplittableRandom(match), 200);
+                t.afterMatch();
+                ref.afterMatch();
+                for (int i = 0; i < t.learners().size(); i++) {
+                    Network playing = t.learners().get(i).network();
+                    if (match == 1) {
+                        // The first retraining is still under way: the next match plays untrained.
+                        assertEquals(null, playing, v.name() + ", match 1");
+                        assertTrue(t.playingPolicies(0, false)[t.learners().get(i).slot] instanceof RandomPolicy);
+                    } else {
+                        // The networks of the match before, exactly as the reference had them then.
+                        assertTrue(playing.sameWeights(before[i]), v.name() + ", match " + match + ", learner " + i);
+                    }
+                    before[i] = ref.learners().get(i).network().copy();
                 }
-                afterFirst[i] = ref.learners().get(i).network().copy();
             }
+            // Waiting for the retraining gives the newest networks: the chain of weights is the
+            // reference's, only the match that plays each of them comes one later.
+            t.finishRetraining();
+            for (int i = 0; i < t.learners().size(); i++) {
+                assertTrue(t.learners().get(i).network().sameWeights(ref.learners().get(i).network()), v.name());
+            }
+            assertEquals(ref.mae(), t.mae(), v.name());
+            assertEquals(ref.agreement(), t.agreement(), v.name());
         }
-        // Waiting for the retraining gives the newest networks: the chain of weights is the
-        // reference's, only the match that plays each of them comes one later.
-        t.finishRetraining();
-        for (int i = 0; i < t.learners().size(); i++) {
-            assertTrue(t.learners().get(i).network().sameWeights(ref.learners().get(i).network()));
-        }
-        assertEquals(ref.mae(), t.mae());
-        assertEquals(ref.agreement(), t.agreement());
     }
 
     @Test

@@ -12,6 +12,7 @@ import java.util.concurrent.CountDownLatch;
 import java.util.concurrent.atomic.AtomicInteger;
 
 import org.junit.jupiter.api.Test;
+import org.junit.jupiter.api.Timeout;
 
 /** Results in task order, each task run once, the joining thread helping, exceptions as thrown. */
 class ParallelTest {
@@ -47,6 +48,7 @@ class ParallelTest {
     }
 
     @Test
+    @Timeout(20)
     void aStartedTaskRunsWhileTheCallerGoesOnAndTheCallerTakesWhatIsLeft() throws Exception {
         CountDownLatch firstStarted = new CountDownLatch(1);
         CountDownLatch release = new CountDownLatch(1);
@@ -67,6 +69,32 @@ class ParallelTest {
         List<Thread> ran = r.join();
         assertTrue(ran.get(0) != me && ran.get(0).isDaemon(), "a daemon pool thread ran the first");
         assertSame(me, ran.get(1));
+    }
+
+    @Test
+    void theFirstFailureStopsTheTasksNotYetStarted() {
+        AtomicInteger ran = new AtomicInteger();
+        IllegalStateException boom = new IllegalStateException("first");
+        List<Callable<Integer>> tasks = new ArrayList<>();
+        tasks.add(() -> {
+            throw boom;
+        });
+        for (int i = 0; i < 5; i++) {
+            tasks.add(ran::incrementAndGet);
+        }
+        // No pool thread: the caller runs them in order, and stops at the failure.
+        assertSame(boom, assertThrows(IllegalStateException.class, () -> Parallel.start(0, tasks).join()));
+        assertEquals(0, ran.get());
+    }
+
+    @Test
+    void aCheckedExceptionComesWrapped() {
+        Exception checked = new java.io.IOException("disk");
+        List<Callable<Integer>> tasks = List.of(() -> {
+            throw checked;
+        });
+        IllegalStateException e = assertThrows(IllegalStateException.class, () -> Parallel.all(1, tasks));
+        assertSame(checked, e.getCause());
     }
 
     @Test
