@@ -62,6 +62,16 @@ public final class Parallel {
             this.failure = failure;
         }
 
+        // A pool thread that reaches a queued task after a sibling failed leaves it unrun.
+        @Override
+        public void run() {
+            if (failure.get() != null) {
+                cancel(false);
+                return;
+            }
+            super.run();
+        }
+
         @Override
         protected void setException(Throwable t) {
             failure.compareAndSet(null, t);
@@ -87,9 +97,6 @@ public final class Parallel {
             try {
                 // A task already started or done makes run() return at once: each runs once.
                 for (Task<T> f : tasks) {
-                    if (failure.get() != null) {
-                        break;
-                    }
                     f.run();
                 }
                 List<T> out = new ArrayList<>();
