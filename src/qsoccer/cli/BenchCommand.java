@@ -6,7 +6,7 @@ import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.Set;
 
-import qsoccer.experiment.Benchmarks;
+import qsoccer.bench.Benchmarks;
 import qsoccer.io.BadInputException;
 
 /** {@code bench}: measures and prints the throughput figures, one {@code key=value} line each. */

@@ -15,6 +15,7 @@ import qsoccer.experiment.ResultRow;
 import qsoccer.experiment.Summary;
 import qsoccer.io.BadInputException;
 import qsoccer.learn.Variant;
+import qsoccer.replay.Recorder;
 
 /** {@code experiment}: the main job, the thesis's comparison of the learning variants. */
 final class ExperimentCommand implements Command {
@@ -85,7 +86,7 @@ final class ExperimentCommand implements Command {
         int threads = (int) o.integer("threads", Runtime.getRuntime().availableProcessors(), 1, 1024);
         Path dir = o.folder("out", "results");
         Progress progress = new Progress(err, o.flag("quiet"));
-        ExperimentRunner runner = new ExperimentRunner(c, dir, threads, progress::show);
+        ExperimentRunner runner = new ExperimentRunner(c, dir, threads, progress::show, Recorder::record);
         List<ResultRow> rows = runner.run();
         progress.done();
         List<String> names = new ArrayList<>();

@@ -6,8 +6,8 @@ import java.util.Set;
 import qsoccer.match.Match;
 import qsoccer.match.TeamSheet;
 import qsoccer.policy.Policy;
+import qsoccer.replay.LiveMatch;
 import qsoccer.sim.Simulation;
-import qsoccer.view.LiveMatch;
 import qsoccer.view.Viewer;
 
 /** {@code watch}: plays a match live in the viewer. */

@@ -23,7 +23,6 @@ import qsoccer.policy.Lineups;
 import qsoccer.policy.Policy;
 import qsoccer.sim.MatchSeries;
 import qsoccer.sim.Parallel;
-import qsoccer.replay.Recorder;
 import qsoccer.sim.Seeds;
 import qsoccer.sim.Simulation;
 
@@ -48,6 +47,7 @@ public final class ExperimentRunner {
     private final Path out;
     private final int threads;
     private final ProgressListener progress;
+    private final MatchKeeper keeper;
     private final List<ResultRow> rows = new ArrayList<>();
     private final AtomicLong unitsDone = new AtomicLong();
     private long unitsTotal;
@@ -55,11 +55,22 @@ public final class ExperimentRunner {
     int stopAfterRows;
     private int newRows;
 
+    /** A run that keeps no replays (the results, charts, summary and models only). */
     public ExperimentRunner(ExperimentConfig config, Path out, int threads, ProgressListener progress) {
+        this(config, out, threads, progress, null);
+    }
+
+    /**
+     * A run that keeps, through {@code keeper}, the first evaluation match of each variant's last
+     * block as {@code replays/<variant>.qsr}; a null keeper keeps none.
+     */
+    public ExperimentRunner(ExperimentConfig config, Path out, int threads, ProgressListener progress,
+            MatchKeeper keeper) {
         this.config = config;
         this.out = out;
         this.threads = Math.max(1, threads);
         this.progress = progress;
+        this.keeper = keeper;
     }
 
     /** Runs (or resumes) the experiment and returns all rows in their final order. */
@@ -289,7 +300,7 @@ public final class ExperimentRunner {
                         r.goalsFor(), r.goalsAgainst(), team.knowledge(), team.trainingSetSize(), team.mae(),
                         team.agreement()));
             }
-            if (seed == 0) {
+            if (seed == 0 && keeper != null) {
                 keepReplay(team, home, away);
             }
         }
@@ -307,10 +318,7 @@ public final class ExperimentRunner {
             Policy[] all = new Policy[Match.PLAYERS];
             System.arraycopy(team.policies(0, true), 0, all, 0, Match.TEAM_SIZE);
             System.arraycopy(Lineups.side("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
-            Simulation sim = new Simulation(home, away, config.minutes(), s, all);
-            Recorder rec = Recorder.attach(sim, s);
-            sim.run();
-            rec.write(file);
+            keeper.playAndKeep(new Simulation(home, away, config.minutes(), s, all), s, file);
         }
 
         void reference() {

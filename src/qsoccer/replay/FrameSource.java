@@ -40,4 +40,9 @@ public interface FrameSource {
     /** A hint that the viewer wants frames up to {@code time}; a live source plays on to reach it. */
     default void want(double time) {
     }
+
+    /** What stopped a live source's match by failing, for the viewer to report; null if nothing did. */
+    default Throwable failure() {
+        return null;
+    }
 }

@@ -95,6 +95,13 @@ public final class Recorder implements TickListener, DecisionListener, MatchList
         return replay;
     }
 
+    /** Plays {@code sim}, which has not started, to the end while recording it, and writes the replay to {@code file}. */
+    public static void record(Simulation sim, long seed, Path file) {
+        Recorder r = attach(sim, seed);
+        sim.run();
+        r.write(file);
+    }
+
     /** Writes the recording to a file atomically. */
     public void write(Path file) {
         ReplayWriter.write(replay, file);

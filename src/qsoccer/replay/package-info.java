@@ -1,7 +1,8 @@
 /**
  * Recording matches and playing them back: the {@link qsoccer.replay.Recorder} (a listener on the
  * simulation), the in-memory {@link qsoccer.replay.Replay}, the {@code .qsr} file format
- * ({@link qsoccer.replay.ReplayWriter}, {@link qsoccer.replay.ReplayReader}) and the CSV export.
+ * ({@link qsoccer.replay.ReplayWriter}, {@link qsoccer.replay.ReplayReader}), the CSV export, and
+ * the live match feed ({@link qsoccer.replay.LiveMatch}) the viewer watches.
  *
  * <h2>The {@code .qsr} replay format, version 1</h2>
  *

@@ -294,9 +294,9 @@ public final class ViewerWindow {
             lastShown = shown;
             refresh();
         }
-        if (!failureShown && playback.source() instanceof LiveMatch live && live.failure() != null) {
+        if (!failureShown && playback.source().failure() != null) {
             failureShown = true;
-            JOptionPane.showMessageDialog(frame, "The match stopped: " + live.failure(), "qsoccer",
+            JOptionPane.showMessageDialog(frame, "The match stopped: " + playback.source().failure(), "qsoccer",
                     JOptionPane.ERROR_MESSAGE);
         }
     }

@@ -8,6 +8,7 @@ import static org.junit.jupiter.api.Assertions.assertTrue;
 import org.junit.jupiter.api.Test;
 
 import qsoccer.replay.Frame;
+import qsoccer.replay.LiveMatch;
 import qsoccer.replay.Replay;
 
 /** A live match plays only as far ahead as the viewer asks, and ends as the recorded match would. */

@@ -26,6 +26,7 @@ import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
 import qsoccer.replay.Frame;
+import qsoccer.replay.LiveMatch;
 import qsoccer.replay.Replay;
 import qsoccer.replay.ReplayWriter;
 

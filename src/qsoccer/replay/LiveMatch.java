@@ -1,25 +1,21 @@
-package qsoccer.view;
+package qsoccer.replay;
 
 import java.util.List;
 
 import qsoccer.match.MatchEvent;
-import qsoccer.replay.DecisionRecord;
-import qsoccer.replay.Frame;
-import qsoccer.replay.FrameSource;
-import qsoccer.replay.MatchInfo;
-import qsoccer.replay.Recorder;
-import qsoccer.replay.Replay;
 import qsoccer.sim.Simulation;
 
 /**
- * A match played while it is watched: the simulation runs on its own thread into a recorder, and
- * the viewer reads the growing recording (the replay's lock keeps the two apart). The thread plays
- * only a little ahead of the time the viewer asks for, so the match unfolds at real time times
- * the viewer's speed, pauses when the viewer pauses, and can still be stepped back through.
+ * A live match feed: a match played while it is watched, the viewer's other frame source. The
+ * simulation runs on its own thread into a recorder, and the viewer reads the growing recording
+ * (the replay's lock keeps the two apart); it lives here, not in the viewer, so the viewer only
+ * reads frames and never runs a match. The thread plays only a little ahead of the time the
+ * viewer asks for, so the match unfolds at real time times the viewer's speed, pauses when the
+ * viewer pauses, and can still be stepped back through.
  */
 public final class LiveMatch implements FrameSource, AutoCloseable {
     /** How far (match seconds) the simulation may run ahead of what the viewer wants. */
-    static final double LEAD = 1.0;
+    public static final double LEAD = 1.0;
     /** Steps taken between two looks at the viewer's wish. */
     static final int BATCH = 4;
 
@@ -29,7 +25,7 @@ public final class LiveMatch implements FrameSource, AutoCloseable {
     private final Object pace = new Object();
     private double wanted;
     private boolean stopped;
-    private volatile RuntimeException failure;
+    private volatile Throwable failure;
 
     /** Wraps a simulation that has not started; {@code seed} is the one it was made with. */
     public LiveMatch(Simulation sim, long seed) {
@@ -62,14 +58,16 @@ public final class LiveMatch implements FrameSource, AutoCloseable {
             }
         } catch (InterruptedException e) {
             Thread.currentThread().interrupt();
-        } catch (RuntimeException e) {
-            // Kept for the viewer to report; a bug in the match must not vanish with its thread.
+        } catch (RuntimeException | Error e) {
+            // Kept for the viewer to report in one line; a bug in the match must neither vanish
+            // with its thread nor print a stack trace.
             failure = e;
         }
     }
 
     /** What stopped the match thread by failing, or null. */
-    public RuntimeException failure() {
+    @Override
+    public Throwable failure() {
         return failure;
     }
 

@@ -1,4 +1,4 @@
-package qsoccer.experiment;
+package qsoccer.bench;
 
 import java.lang.management.ManagementFactory;
 import java.lang.management.MemoryPoolMXBean;
@@ -13,6 +13,8 @@ import java.util.SplittableRandom;
 import java.util.function.LongSupplier;
 
 import qsoccer.action.Action;
+import qsoccer.experiment.ExperimentConfig;
+import qsoccer.experiment.ExperimentRunner;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.TrainingRun;
 import qsoccer.learn.Variant;
@@ -208,7 +210,7 @@ public final class Benchmarks {
         try {
             Path out = Files.createTempDirectory(scratch, "bench-quick");
             new ExperimentRunner(ExperimentConfig.quick(), out.resolve("q"), Runtime.getRuntime().availableProcessors(),
-                    null).run();
+                    null, Recorder::record).run();
         } catch (java.io.IOException e) {
             return Double.NaN;
         }
