@@ -94,6 +94,7 @@ final class ExperimentCommand implements Command {
             names.add(v.name());
         }
         Charts.learningCurve(rows, names, dir.resolve("learning-curve.png"));
+        Charts.goalDifference(rows, names, dir.resolve("goal-difference.png"));
         Charts.knowledge(rows, names, dir.resolve("knowledge.png"));
         String md = Summary.markdown(rows, names, c);
         Summary.write(dir.resolve("summary.md"), md);

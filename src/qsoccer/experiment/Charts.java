@@ -14,6 +14,7 @@ import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Locale;
 import java.util.Map;
+import java.util.function.DoubleFunction;
 import java.util.function.ToDoubleFunction;
 
 import qsoccer.io.PngFiles;
@@ -21,7 +22,8 @@ import qsoccer.io.PngFiles;
 /**
  * Draws the experiment's charts with Java2D: the learning curve (win rate against training
  * matches, a line per variant with its 95 % band over seeds, and the rule and random teams as
- * reference lines) and the knowledge curve (thesis Figure 5-5).
+ * reference lines; thesis Figure 5-4), the same for the goal difference per match (which shows
+ * learning while no variant wins yet), and the knowledge curve (thesis Figure 5-5).
  */
 public final class Charts {
     public static final int WIDTH = 1200;
@@ -66,15 +68,51 @@ public final class Charts {
     /** The learning curve. */
     public static void learningCurve(List<ResultRow> rows, List<String> variants, Path file) {
         List<Series> s = series(rows, variants, ResultRow::winRate);
+        draw(s, references(rows, ResultRow::winRate), "Win rate against the rule-based team", "training matches",
+                "win rate", 0, 1, PERCENT, file);
+    }
+
+    /**
+     * The goal difference per match against the rule team, as the learning curve draws the win
+     * rate. The axis spans every band and reference line, and always 0.
+     */
+    public static void goalDifference(List<ResultRow> rows, List<String> variants, Path file) {
+        List<Series> s = series(rows, variants, ResultRow::goalDifferencePerMatch);
+        Map<String, Double> refs = references(rows, ResultRow::goalDifferencePerMatch);
+        double lo = 0;
+        double hi = 0;
+        for (Series x : s) {
+            for (Stats.Interval i : x.y()) {
+                if (i != null) {
+                    lo = Math.min(lo, i.low());
+                    hi = Math.max(hi, i.high());
+                }
+            }
+        }
+        for (double r : refs.values()) {
+            lo = Math.min(lo, r);
+            hi = Math.max(hi, r);
+        }
+        // Whole goals at both ends (at least one each way), so the ten grid lines fall on tenths.
+        double yMin = Math.min(-1, Math.floor(lo));
+        double yMax = Math.max(1, Math.ceil(hi));
+        draw(s, refs, "Goal difference per match against the rule-based team", "training matches",
+                "goals for minus against, per match", yMin, yMax, v -> String.format(Locale.ROOT, "%+.2f", v), file);
+    }
+
+    /** The rule and random teams' mean of a figure, for dashed reference lines. */
+    private static Map<String, Double> references(List<ResultRow> rows, ToDoubleFunction<ResultRow> f) {
         Map<String, Double> refs = new LinkedHashMap<>();
         for (String ref : List.of("rule", "random")) {
-            double[] w = rows.stream().filter(r -> r.variant().equals(ref)).mapToDouble(ResultRow::winRate).toArray();
+            double[] w = rows.stream().filter(r -> r.variant().equals(ref)).mapToDouble(f).toArray();
             if (w.length > 0) {
                 refs.put(ref + " team", Stats.meanInterval(w).mean());
             }
         }
-        draw(s, refs, "Win rate against the rule-based team", "training matches", "win rate", 0, 1, true, file);
+        return refs;
     }
+
+    private static final DoubleFunction<String> PERCENT = v -> String.format(Locale.ROOT, "%.0f %%", v * 100);
 
     /** The knowledge curve. */
     public static void knowledge(List<ResultRow> rows, List<String> variants, Path file) {
@@ -88,7 +126,7 @@ public final class Charts {
             }
         }
         draw(s, Map.of(), "Knowledge: distinct training data gathered by Q-learning", "training matches",
-                "knowledge (distinct data)", 0, niceCeil(max), false, file);
+                "knowledge (distinct data)", 0, niceCeil(max), null, file);
     }
 
     static double niceCeil(double v) {
@@ -102,7 +140,8 @@ public final class Charts {
     }
 
     private static void draw(List<Series> series, Map<String, Double> refs, String title, String xLabel,
-                             String yLabel, double yMin, double yMax, boolean fromZero, Path file) {
+                             String yLabel, double yMin, double yMax, DoubleFunction<String> values, Path file) {
+        // values: how a chart with bands and reference lines writes its numbers; null for a count.
         BufferedImage img = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
@@ -134,7 +173,7 @@ public final class Charts {
             g.setColor(new Color(0xE6E6E6));
             g.drawLine(left, yy, right, yy);
             g.setColor(Color.DARK_GRAY);
-            String lab = yMax <= 1 ? String.format(Locale.ROOT, "%.0f %%", y * 100) : String.format(Locale.ROOT, "%,.0f", y);
+            String lab = values != null ? values.apply(y) : String.format(Locale.ROOT, "%,.0f", y);
             g.drawString(lab, left - 12 - fm.stringWidth(lab), yy + 5);
         }
         int ticks = (int) Math.min(10, xMax);
@@ -146,6 +185,12 @@ public final class Charts {
             g.setColor(Color.DARK_GRAY);
             String lab = String.format(Locale.ROOT, "%.0f", x);
             g.drawString(lab, xx - fm.stringWidth(lab) / 2, bottom + 24);
+        }
+        if (yMin < 0 && yMax > 0) {
+            // The line between winning and losing.
+            g.setColor(Color.GRAY);
+            int y0 = (int) py.applyAsDouble(0);
+            g.drawLine(left, y0, right, y0);
         }
         g.setColor(Color.BLACK);
         g.setStroke(new BasicStroke(1.5f));
@@ -201,11 +246,10 @@ public final class Charts {
             g.drawLine(left, yy, right, yy);
             g.drawLine(right + 25, legendY - 7, right + 55, legendY - 7);
             g.setColor(Color.BLACK);
-            g.drawString(String.format(Locale.ROOT, "%s (%.0f %%)", ref.getKey(), ref.getValue() * 100), right + 65,
-                    legendY);
+            g.drawString(ref.getKey() + " (" + values.apply(ref.getValue()) + ")", right + 65, legendY);
             legendY += 28;
         }
-        if (fromZero && !series.isEmpty()) {
+        if (values != null && !series.isEmpty()) {
             g.setColor(Color.DARK_GRAY);
             g.setFont(new Font(Font.SANS_SERIF, Font.ITALIC, 14));
             g.drawString("bands: 95 % over seeds", right + 25, legendY + 10);

@@ -24,6 +24,11 @@ public record ResultRow(String variant, int seed, int block, int trainingMatches
         return matches() == 0 ? 0 : (double) wins / matches();
     }
 
+    /** Goals for minus goals against, per match (0 with no matches). */
+    public double goalDifferencePerMatch() {
+        return matches() == 0 ? 0 : (double) (goalsFor - goalsAgainst) / matches();
+    }
+
     /** The row as CSV. */
     public String csv() {
         return variant + "," + seed + "," + block + "," + trainingMatches + "," + wins + "," + draws + "," + losses + ","

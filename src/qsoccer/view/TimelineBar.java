@@ -16,7 +16,8 @@ import qsoccer.replay.FrameSource;
 
 /**
  * The timeline: the whole match's length, the part recorded so far, half time, a mark in the
- * scorer's colour at every goal, and the current time; click or drag to seek.
+ * scorer's colour at every goal, and the current time; click or drag to seek. It paints through
+ * {@link #paint(Graphics2D, Playback, int, int)}, which draws into any {@code Graphics2D}.
  */
 final class TimelineBar extends JComponent {
     private static final long serialVersionUID = 1L;
@@ -47,37 +48,46 @@ final class TimelineBar extends JComponent {
         double len = playback.source().info().length();
         double t = (px - PAD) / (double) Math.max(1, getWidth() - 2 * PAD) * len;
         playback.seek(t);
-        getTopLevelAncestor().repaint();
-    }
-
-    private double x(double t) {
-        return PAD + t / playback.source().info().length() * (getWidth() - 2 * PAD);
+        // The whole window shows the new time: pitch, clock and inspector, not only this bar.
+        java.awt.Container top = getTopLevelAncestor();
+        if (top != null) {
+            top.repaint();
+        } else {
+            repaint();
+        }
     }
 
     @Override
-    protected void paintComponent(Graphics g0) {
-        Graphics2D g = (Graphics2D) g0;
+    protected void paintComponent(Graphics g) {
+        paint((Graphics2D) g, playback, getWidth(), getHeight());
+    }
+
+    /** Where time {@code t} lies on a timeline {@code w} pixels wide. */
+    static double x(double t, FrameSource src, int w) {
+        return PAD + t / src.info().length() * (w - 2 * PAD);
+    }
+
+    /** Draws the timeline of {@code playback} into any {@code g}, {@code w} x {@code h} pixels from its origin. */
+    static void paint(Graphics2D g, Playback playback, int w, int h) {
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         FrameSource src = playback.source();
-        int w = getWidth();
-        int h = getHeight();
         g.setColor(Palette.SCOREBOARD);
         g.fillRect(0, 0, w, h);
         int mid = h / 2;
         g.setColor(new Color(0x44, 0x4c, 0x46));
         g.fillRoundRect(PAD, mid - 3, w - 2 * PAD, 6, 6, 6);
         g.setColor(new Color(0x7a, 0x86, 0x7c));
-        int recorded = (int) x(src.lastTime());
+        int recorded = (int) x(src.lastTime(), src, w);
         g.fillRoundRect(PAD, mid - 3, Math.max(0, recorded - PAD), 6, 6, 6);
         g.setColor(Palette.DIM_TEXT);
-        int half = (int) x(src.info().halfLength());
+        int half = (int) x(src.info().halfLength(), src, w);
         g.drawLine(half, mid - 8, half, mid + 8);
         for (MatchEvent e : playback.goals()) {
-            int gx = (int) Math.round(x(e.time()));
+            int gx = (int) Math.round(x(e.time(), src, w));
             g.setColor(Palette.team(e.side()));
             g.fillPolygon(new Polygon(new int[] {gx - 5, gx + 5, gx}, new int[] {mid - 13, mid - 13, mid - 4}, 3));
         }
-        int cx = (int) Math.round(x(playback.time()));
+        int cx = (int) Math.round(x(playback.time(), src, w));
         g.setColor(Palette.SELECTION);
         g.fillOval(cx - 6, mid - 6, 12, 12);
         g.setColor(Color.BLACK);

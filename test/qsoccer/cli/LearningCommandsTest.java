@@ -187,7 +187,7 @@ class LearningCommandsTest {
         CliRunner r = CliRunner.run("experiment", "--variants", "proposed,plain", "--seeds", "1", "--blocks", "1",
                 "--train-per-block", "1", "--eval-matches", "1", "--minutes", "0.25", "--out", out.toString(), "--quiet");
         assertEquals(0, r.code, r.err);
-        for (String f : new String[] {"results.csv", "learning-curve.png", "knowledge.png", "summary.md"}) {
+        for (String f : new String[] {"results.csv", "learning-curve.png", "goal-difference.png", "knowledge.png", "summary.md"}) {
             assertTrue(Files.size(out.resolve(f)) > 0, f);
         }
         assertTrue(Files.readString(out.resolve("summary.md")).contains("| proposed |"));
