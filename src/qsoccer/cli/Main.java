@@ -45,7 +45,7 @@ public final class Main {
             }
         }
         if (cmd == null) {
-            err.println("qsoccer: unknown command \"" + args[0] + "\" (see qsoccer --help)");
+            err.println(oneLine("qsoccer: unknown command \"" + args[0] + "\" (see qsoccer --help)"));
             return 2;
         }
         String[] rest = Arrays.copyOfRange(args, 1, args.length);
@@ -58,7 +58,7 @@ public final class Main {
         try {
             return cmd.run(rest, out, err);
         } catch (BadInputException e) {
-            err.println("qsoccer " + cmd.name() + ": " + e.getMessage());
+            err.println(oneLine("qsoccer " + cmd.name() + ": " + e.getMessage()));
             return 2;
         } catch (OutOfMemoryError e) {
             err.println("qsoccer " + cmd.name() + ": out of memory (try a larger -Xmx)");
@@ -66,9 +66,34 @@ public final class Main {
         } catch (RuntimeException | Error e) {
             // A bug or a broken environment (AWT's errors are Errors), not the user's input:
             // still one line, with enough to report it.
-            err.println("qsoccer " + cmd.name() + ": internal error: " + e);
+            err.println(oneLine("qsoccer " + cmd.name() + ": internal error: " + e));
             return 1;
         }
+    }
+
+    /**
+     * The message with every control character written as an escape ({@code \n}, {@code \t}, or
+     * a backslash, {@code u} and four hex digits), so that a value quoted from the command line
+     * or a damaged file (a newline, raw bytes) cannot spread the one line of an error over
+     * several or garble the terminal.
+     */
+    static String oneLine(String message) {
+        StringBuilder sb = new StringBuilder(message.length());
+        for (int i = 0; i < message.length(); i++) {
+            char c = message.charAt(i);
+            if (c == '\n') {
+                sb.append("\\n");
+            } else if (c == '\r') {
+                sb.append("\\r");
+            } else if (c == '\t') {
+                sb.append("\\t");
+            } else if (Character.isISOControl(c) || c == '\u2028' || c == '\u2029') {
+                sb.append(String.format("\\u%04x", (int) c));
+            } else {
+                sb.append(c);
+            }
+        }
+        return sb.toString();
     }
 
     private static List<String> names() {

@@ -67,6 +67,12 @@ final class MatchCommand implements Command {
             Options.notSameFile("trace", trace, "the --" + sheet + " file", in);
             Options.notSameFile("replay", replay, "the --" + sheet + " file", in);
         }
+        for (String side : new String[] {"home", "away"}) {
+            String word = o.string(side, "rule");
+            Path model = word.equals("rule") || word.equals("random") || word.isBlank() ? null : Path.of(word);
+            Options.notInside("trace", trace, "the --" + side + " model folder", model);
+            Options.notInside("replay", replay, "the --" + side + " model folder", model);
+        }
         TeamSheet home = Teams.sheet(o, "home-sheet", true);
         TeamSheet away = Teams.sheet(o, "away-sheet", false);
         Policy[] policies = new Policy[Match.PLAYERS];

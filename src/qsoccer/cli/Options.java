@@ -11,6 +11,7 @@ import java.util.Set;
 
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
+import qsoccer.io.Numbers;
 import qsoccer.match.Match;
 
 /**
@@ -123,7 +124,7 @@ final class Options {
         }
         double d;
         try {
-            d = Double.parseDouble(v.trim());
+            d = Numbers.decimal(v.trim());
         } catch (NumberFormatException e) {
             throw new BadInputException("--" + name + ": expected a number, got \"" + v + "\"");
         }
@@ -210,6 +211,30 @@ final class Options {
         }
         if (same) {
             throw new BadInputException("--" + option + ": " + out + " is also " + otherName);
+        }
+    }
+
+    /**
+     * Refuses an output file inside a folder the command reads ({@code what} says which, e.g. a
+     * model folder): writing there could replace one of its files, and a model folder holds
+     * nothing but its own.
+     */
+    static void notInside(String option, Path out, String what, Path folder) {
+        if (out == null || folder == null) {
+            return;
+        }
+        Path f = folder.toAbsolutePath().normalize();
+        Path o = out.toAbsolutePath().normalize();
+        boolean inside = o.startsWith(f);
+        if (!inside && Files.isDirectory(folder) && o.getParent() != null && Files.isDirectory(o.getParent())) {
+            try {
+                inside = o.getParent().toRealPath().startsWith(folder.toRealPath());
+            } catch (IOException e) {
+                // Not comparable here: the writer reports any real problem.
+            }
+        }
+        if (inside) {
+            throw new BadInputException("--" + option + ": " + out + " is inside " + what + " " + folder);
         }
     }
 

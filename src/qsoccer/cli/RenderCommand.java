@@ -7,6 +7,7 @@ import java.util.Locale;
 import java.util.Set;
 
 import qsoccer.io.BadInputException;
+import qsoccer.io.Numbers;
 import qsoccer.io.PngFiles;
 import qsoccer.replay.Replay;
 import qsoccer.view.FramePainter;
@@ -63,7 +64,7 @@ final class RenderCommand implements Command {
         String atText = o.string("at", "");
         double at;
         try {
-            at = Double.parseDouble(atText.trim());
+            at = Numbers.decimal(atText.trim());
         } catch (NumberFormatException e) {
             throw new BadInputException("--at: expected seconds, got \"" + atText + "\"");
         }

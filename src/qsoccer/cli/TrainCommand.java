@@ -8,7 +8,6 @@ import java.util.Set;
 
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
-import qsoccer.io.Folders;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.ModelFolder;
 import qsoccer.learn.TrainingRun;
@@ -92,8 +91,7 @@ final class TrainCommand implements Command {
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         ModelFolder.recover(dir);
-        if (Files.isDirectory(dir) && !Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST))
-                && Folders.holdsAnything(dir, "--model")) {
+        if (!Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST)) && ModelFolder.holdsOtherFiles(dir)) {
             // A model does not belong among other files: refuse, as experiment --out does.
             throw new BadInputException("--model: " + dir + " is not empty and holds no model");
         }

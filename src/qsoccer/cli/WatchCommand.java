@@ -30,7 +30,8 @@ final class WatchCommand implements Command {
 
             Plays a match in the viewer as it is simulated, at real time times the
             viewer's speed (1/4x-16x); pausing the viewer pauses the match, and what
-            has been played can be stepped back through. Same options as match.
+            has been played can be stepped back through. The options are match's,
+            without --trace and --replay.
 
               --home P          home policy: rule, random or a model folder (default rule)
               --away P          away policy (default rule)

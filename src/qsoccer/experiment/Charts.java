@@ -97,7 +97,7 @@ public final class Charts {
         double yMin = Math.min(-1, Math.floor(lo));
         double yMax = Math.max(1, Math.ceil(hi));
         draw(s, refs, "Goal difference per match against the rule-based team", "training matches",
-                "goals for minus against, per match", yMin, yMax, v -> String.format(Locale.ROOT, "%+.2f", v), file);
+                "goals for minus against, per match", yMin, yMax, v -> String.format(Locale.ROOT, "%+.1f", v), file);
     }
 
     /** The rule and random teams' mean of a figure, for dashed reference lines. */

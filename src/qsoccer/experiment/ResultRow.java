@@ -2,6 +2,8 @@ package qsoccer.experiment;
 
 import java.util.Locale;
 
+import qsoccer.io.Numbers;
+
 /**
  * One row of results.csv: a variant's greedy team after a block of training, evaluated against
  * the rule team. Reference rows (variant {@code rule} or {@code random}) have block 0 and no
@@ -55,6 +57,6 @@ public record ResultRow(String variant, int seed, int block, int trainingMatches
     }
 
     private static double dbl(String s) {
-        return s.isEmpty() ? Double.NaN : Double.parseDouble(s);
+        return s.isEmpty() ? Double.NaN : Numbers.decimal(s);
     }
 }

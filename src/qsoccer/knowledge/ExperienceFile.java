@@ -8,11 +8,11 @@ import java.nio.file.Files;
 import java.nio.file.NoSuchFileException;
 import java.nio.file.Path;
 import java.util.Arrays;
-import java.util.regex.Pattern;
 
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.LineEnds;
 import qsoccer.io.BadInputException;
+import qsoccer.io.Numbers;
 
 /**
  * The {@code experience-<number>.csv} file of a model: header
@@ -29,9 +29,6 @@ public final class ExperienceFile {
     private static final String BOM = "\u00EF\u00BB\u00BF";
 
     private static final String[] COLUMNS = HEADER.split(",");
-
-    /** A decimal number as Double.toString writes it, or as a person would; no hex, suffixes or spaces. */
-    private static final Pattern DECIMAL = Pattern.compile("[-+]?(\\d+\\.?\\d*|\\.\\d+)([eE][-+]?\\d+)?");
 
     /** The file name for learner (or role) number {@code number}. */
     public static String fileName(int number) {
@@ -187,11 +184,13 @@ public final class ExperienceFile {
     }
 
     private static double reward(Path file, int lineNo, String s) {
-        if (DECIMAL.matcher(s).matches()) {
-            double d = Double.parseDouble(s);
+        try {
+            double d = Numbers.decimal(s);
             if (Double.isFinite(d)) {
                 return d;
             }
+        } catch (NumberFormatException e) {
+            // Reported below, with the line.
         }
         throw bad(file, lineNo, column(3), quote(s) + " is not a finite number");
     }

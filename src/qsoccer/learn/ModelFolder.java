@@ -15,6 +15,7 @@ import java.util.stream.Stream;
 import qsoccer.action.Action;
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
+import qsoccer.io.Numbers;
 import qsoccer.knowledge.ExperienceFile;
 import qsoccer.match.TeamSheet;
 import qsoccer.nn.NetworkFile;
@@ -55,7 +56,19 @@ public final class ModelFolder {
             throw new BadInputException("cannot create model folder " + dir + ": " + AtomicFiles.describe(e));
         }
         recover(dir);
-        List<String> put = writeInto(team, dir);
+        List<String> put;
+        try {
+            put = writeInto(team, dir);
+        } catch (RuntimeException e) {
+            // A disk that filled up: leave the folder as it was (the old model, or nothing), not
+            // strewn with half a new one.
+            try {
+                clearUnfinished(dir);
+            } catch (BadInputException ignored) {
+                // The first failure is the one to report.
+            }
+            throw e;
+        }
         List<String> delete = new ArrayList<>();
         try (Stream<Path> entries = Files.list(dir)) {
             for (Path e : (Iterable<Path>) entries::iterator) {
@@ -129,12 +142,31 @@ public final class ModelFolder {
         }
     }
 
+    /**
+     * Whether {@code dir} holds anything but the leftover {@code .new} files of a save that
+     * stopped before its journal (which the next save clears): what makes a folder without a
+     * manifest no place for a new model.
+     */
+    public static boolean holdsOtherFiles(Path dir) {
+        if (!Files.isDirectory(dir)) {
+            return false;
+        }
+        try (Stream<Path> entries = Files.list(dir)) {
+            return entries.anyMatch(e -> !isLeftover(e.getFileName().toString()));
+        } catch (IOException e) {
+            throw new BadInputException("cannot read model folder " + dir + ": " + AtomicFiles.describe(e));
+        }
+    }
+
+    private static boolean isLeftover(String name) {
+        return name.startsWith(".") && name.endsWith(NEW) && isModelFile(name.substring(1, name.length() - NEW.length()));
+    }
+
     /** Removes the {@code .new} files of a save that stopped before its journal. */
     private static void clearUnfinished(Path dir) {
         try (Stream<Path> entries = Files.list(dir)) {
             for (Path e : (Iterable<Path>) entries::iterator) {
-                String name = e.getFileName().toString();
-                if (name.startsWith(".") && name.endsWith(NEW) && isModelFile(name.substring(1, name.length() - NEW.length()))) {
+                if (isLeftover(e.getFileName().toString())) {
                     Files.deleteIfExists(e);
                 }
             }
@@ -300,7 +332,7 @@ public final class ModelFolder {
         }
         double d;
         try {
-            d = Double.parseDouble(s);
+            d = Numbers.decimal(s);
         } catch (NumberFormatException e) {
             throw new BadInputException(file + ": " + key + " must be a number from 0 to 1, got \"" + s + "\"");
         }
@@ -351,7 +383,7 @@ public final class ModelFolder {
             return Double.NaN;
         }
         try {
-            return Double.parseDouble(s);
+            return Numbers.decimal(s);
         } catch (NumberFormatException e) {
             return Double.NaN;
         }

@@ -48,6 +48,10 @@ public final class TeamSheetReader {
         if (Files.isDirectory(file)) {
             throw new BadInputException(source + ": is a folder, expected a team sheet CSV file");
         }
+        if (Files.exists(file) && !Files.isRegularFile(file)) {
+            // A pipe or a device would block the read or never end.
+            throw new BadInputException(source + ": not a regular file, expected a team sheet CSV file");
+        }
         try (BufferedReader in = Files.newBufferedReader(file, StandardCharsets.UTF_8)) {
             return new TeamSheetReader(source).parse(in, teamName(file));
         } catch (NoSuchFileException e) {

@@ -10,13 +10,14 @@ import java.nio.file.Path;
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.LineEnds;
 import qsoccer.io.BadInputException;
+import qsoccer.io.Numbers;
 
 /**
  * Reads and writes the network text file: a header line {@code qsoccer-network 1 I H O}, then
  * one line {@code bias w_1 .. w_I} per hidden unit, then one line {@code bias w_1 .. w_H} per
  * output unit (output {@code k} is action {@code k+1}); sigmoid everywhere.
  *
- * <p>Numbers are written with {@link Double#toString} and read with {@link Double#parseDouble},
+ * <p>Numbers are written with {@link Double#toString} and read as decimals ({@link qsoccer.io.Numbers}),
  * which round-trip every double exactly. Fields are written separated by single spaces; on
  * reading any run of spaces or tabs separates them, and trailing blank lines are ignored, so a
  * file edited by hand or written by numpy still reads.
@@ -138,7 +139,7 @@ public final class NetworkFile {
         double[] v = new double[f.length];
         for (int i = 0; i < f.length; i++) {
             try {
-                v[i] = Double.parseDouble(f[i]);
+                v[i] = Numbers.decimal(f[i]);
             } catch (NumberFormatException e) {
                 throw in.bad("line " + in.number + ", field " + (i + 1) + ": not a number: '"
                         + clip(f[i]) + "'");

@@ -7,13 +7,17 @@ package qsoccer.policy;
 public final class ExplorePolicy implements Policy {
     private final Policy base;
     private final double epsilon;
+    // Built once: a trace and a recorder ask every decision's policy for its name.
+    private final String name;
 
+    /** Wraps {@code base} with exploration rate {@code epsilon}, in [0, 1]. */
     public ExplorePolicy(Policy base, double epsilon) {
         if (!(epsilon >= 0 && epsilon <= 1)) {
             throw new IllegalArgumentException("epsilon must be in [0, 1]: " + epsilon);
         }
         this.base = base;
         this.epsilon = epsilon;
+        this.name = "explore-" + base.name();
     }
 
     /**
@@ -25,6 +29,7 @@ public final class ExplorePolicy implements Policy {
         return Math.max(0.1, 1.0 / (1.0 + matchesTrained / 5.0));
     }
 
+    /** The exploration rate. */
     public double epsilon() {
         return epsilon;
     }
@@ -40,7 +45,7 @@ public final class ExplorePolicy implements Policy {
 
     @Override
     public String name() {
-        return "explore-" + base.name();
+        return name;
     }
 
     @Override

@@ -56,6 +56,10 @@ public final class ReplayReader {
             if (Files.isDirectory(file)) {
                 throw new BadInputException(name + ": is a folder, expected a .qsr replay file");
             }
+            if (Files.exists(file) && !Files.isRegularFile(file)) {
+                // A pipe or a device would block the read or never end.
+                throw new BadInputException(name + ": not a regular file, expected a .qsr replay file");
+            }
             long size = Files.size(file);
             if (size > MAX_FILE) {
                 throw new BadInputException(name + ": " + size + " bytes is too large for a replay");

@@ -132,6 +132,17 @@ class LearningCommandsTest {
     }
 
     @Test
+    void trainTakesAFolderHoldingOnlyTheLeftoversOfAFailedFirstSave() throws IOException {
+        Path m = Files.createDirectories(tmp.resolve("left"));
+        Files.writeString(m.resolve(".experience-2.csv.new"), "half a file");
+        CliRunner r = CliRunner.run("train", "--variant", "plain", "--matches", "1", "--minutes", "0.25", "--model",
+                m.toString(), "--quiet");
+        assertEquals(0, r.code, r.err);
+        assertTrue(Files.isRegularFile(m.resolve("manifest.properties")));
+        assertTrue(Files.notExists(m.resolve(".experience-2.csv.new")), "the leftover is cleared");
+    }
+
+    @Test
     void badModelsAreOneLine() throws IOException {
         MatchCommandTest.expectUserError(CliRunner.run("evaluate", "--model", tmp.resolve("none").toString()), "none");
         Path empty = Files.createDirectories(tmp.resolve("empty"));

@@ -36,6 +36,30 @@ class MatchCommandTest {
     }
 
     @Test
+    void aValueWithANewlineStillGivesOneLine() {
+        CliRunner r = CliRunner.run("match", "--seed", "1\n2");
+        assertEquals(2, r.code);
+        assertEquals(1, r.err.lines().count(), r.err);
+        assertTrue(r.err.contains("\"1\\n2\""), r.err);
+        assertEquals("qsoccer: unknown command \"ma\\u0007tch\" (see qsoccer --help)", Main.oneLine(
+                "qsoccer: unknown command \"ma\u0007tch\" (see qsoccer --help)"));
+    }
+
+    @Test
+    void refusesToWriteIntoTheModelFolderItPlays() throws IOException {
+        Path model = Files.createDirectories(tmp.resolve("m"));
+        Files.writeString(model.resolve("manifest.properties"), "keep me");
+        for (String option : new String[] {"--replay", "--trace"}) {
+            CliRunner r = CliRunner.run("match", "--home", model.toString(), option,
+                    model.resolve("manifest.properties").toString(), "--minutes", "0.1");
+            assertEquals(2, r.code, r.err);
+            assertTrue(r.err.contains(option + ": " + model.resolve("manifest.properties") + " is inside the --home model folder"),
+                    r.err);
+        }
+        assertEquals("keep me", Files.readString(model.resolve("manifest.properties")));
+    }
+
+    @Test
     void sameSeedSameOutput() {
         CliRunner a = CliRunner.run("match", "--seed", "4", "--minutes", "1");
         CliRunner b = CliRunner.run("match", "--seed", "4", "--minutes", "1");

@@ -129,6 +129,25 @@ class ReplayCommandsTest {
     }
 
     @Test
+    void aPipeInPlaceOfAReplayIsRefusedNotWaitedOn() throws Exception {
+        Path fifo = dir.resolve("pipe.qsr");
+        Process mk;
+        try {
+            mk = new ProcessBuilder("mkfifo", fifo.toString()).start();
+        } catch (IOException e) {
+            org.junit.jupiter.api.Assumptions.abort("no mkfifo here");
+            return;
+        }
+        org.junit.jupiter.api.Assumptions.assumeTrue(mk.waitFor() == 0 && Files.exists(fifo), "mkfifo failed");
+        CliRunner r = CliRunner.run("export", fifo.toString(), "--csv", dir.resolve("p.csv").toString());
+        MatchCommandTest.expectUserError(r, fifo + ": not a regular file");
+        Path sheet = dir.resolve("sheet.csv");
+        new ProcessBuilder("mkfifo", sheet.toString()).start().waitFor();
+        MatchCommandTest.expectUserError(CliRunner.run("match", "--home-sheet", sheet.toString(), "--minutes", "0.1"),
+                sheet + ": not a regular file");
+    }
+
+    @Test
     void badReplayFilesAreOneLineAndExitTwo() throws IOException {
         byte[] good = Files.readAllBytes(replay);
         Path png = dir.resolve("bad.png");

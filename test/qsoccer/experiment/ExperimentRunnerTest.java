@@ -69,6 +69,44 @@ class ExperimentRunnerTest {
     }
 
     @Test
+    void aRunWhoseModelsWereDeletedRebuildsThemAndAddsNoRow() throws IOException {
+        Path dir = tmp.resolve("rebuilt");
+        ExperimentConfig small = new ExperimentConfig(List.of(Variant.PLAIN), 1, 2, 1, 1, 0.25, 5);
+        new ExperimentRunner(small, dir, 1, null).run();
+        String csv = Files.readString(dir.resolve("results.csv"));
+        String manifest = Files.readString(dir.resolve("models/plain-seed1/manifest.properties"));
+        try (var files = Files.walk(dir.resolve("models"))) {
+            for (Path f : files.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                Files.delete(f);
+            }
+        }
+        new ExperimentRunner(small, dir, 1, null).run();
+        assertEquals(csv, Files.readString(dir.resolve("results.csv")), "the same rows, none twice");
+        assertEquals(manifest, Files.readString(dir.resolve("models/plain-seed1/manifest.properties")),
+                "the same model again");
+    }
+
+    @Test
+    void aDamagedArgumentsFileIsNamedAsSuchAndANumberWrittenAnotherWayIsTheSame() throws IOException {
+        Path dir = tmp.resolve("args");
+        ExperimentConfig small = new ExperimentConfig(List.of(Variant.PLAIN), 1, 1, 1, 1, 1, 5);
+        new ExperimentRunner(small, dir, 1, null).run();
+        Path args = dir.resolve("experiment.properties");
+        String good = Files.readString(args);
+        Files.writeString(args, good.replace("minutes=1.0", "minutes=1"));
+        new ExperimentRunner(small, dir, 1, null).run();
+        for (String bad : new String[] {"", good.replace("seeds=1\n", ""), good.replace("seeds=1", "seeds=abc"),
+            good.substring(0, good.length() / 2)}) {
+            Files.writeString(args, bad);
+            BadInputException e = assertThrows(BadInputException.class, () -> new ExperimentRunner(small, dir, 1, null).run());
+            assertTrue(e.getMessage().contains("experiment.properties is damaged"), e.getMessage());
+        }
+        Files.writeString(args, good.replace("seed=5", "seed=6"));
+        BadInputException e = assertThrows(BadInputException.class, () -> new ExperimentRunner(small, dir, 1, null).run());
+        assertTrue(e.getMessage().contains("other arguments (seed=6 there, 5 here"), e.getMessage());
+    }
+
+    @Test
     void aResumeRefusesAModelOrRowsItDidNotWrite() throws IOException {
         Path dir = tmp.resolve("run");
         new ExperimentRunner(TINY, dir, 1, null).run();
@@ -96,5 +134,9 @@ class ExperimentRunnerTest {
         Files.write(results, List.of(lines.get(0), String.join(",", f)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment"), e.getMessage());
+        // A row given twice.
+        Files.write(results, List.of(lines.get(0), lines.get(3), lines.get(3)));
+        e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
+        assertTrue(e.getMessage().contains("results.csv:3: a second row for proposed seed 1 block "), e.getMessage());
     }
 }
