@@ -378,7 +378,12 @@ final class Moves {
         return false;
     }
 
-    /** 10: the point near one's position farthest from known opponents (8 candidates). */
+    /**
+     * 10: the point near one's position farthest from known opponents: the start point (6 m
+     * ahead of him with the ball, else 4 m ahead of his formation spot) and 8 points 8 m around
+     * it, each scored by its gap to the nearest known opponent plus 0.15 per metre forward, so
+     * that of two equal gaps the one nearer the opponent goal wins.
+     */
     static final Behaviour FINDING_SPACE = new Behaviour() {
         @Override
         public void start(ActionContext c, Player p) {

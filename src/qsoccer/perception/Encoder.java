@@ -122,29 +122,37 @@ public final class Encoder {
                 b = set(b, OPPONENT_IN_SENSOR_3);
             }
         }
-        // 13-19: field areas by his own position, in his own frame.
+        // 13-19: field areas by his own position, in his own frame (own goal line at x' = -55;
+        // the boundaries are Zones' named constants).
+        // 13: in the own penalty area, the 16.5 m x 40.32 m box at x' = -55.
         if (Zones.inOwnPenaltyArea(ox, oy)) {
             b = set(b, IN_OWN_PENALTY_AREA);
         }
+        // 14: in the opponent penalty area, the same box at x' = +55.
         if (Zones.inOpponentPenaltyArea(ox, oy)) {
             b = set(b, IN_OPPONENT_PENALTY_AREA);
         }
+        // 15: in the own long-shot area, 16.5-30 m from the own goal line with |y| <= 20.16.
         if (Zones.inOwnLongShotArea(ox, oy)) {
             b = set(b, IN_OWN_LONG_SHOT_AREA);
         }
+        // 16: in the opponent long-shot area, the same at the opponent goal.
         if (Zones.inOpponentLongShotArea(ox, oy)) {
             b = set(b, IN_OPPONENT_LONG_SHOT_AREA);
         }
+        // 17: in a wing area, |y| > 20.16.
         if (Zones.inWing(oy)) {
             b = set(b, IN_WING);
         }
+        // 18: in the centering area, a wing area with x' > 30.
         if (Zones.inCenteringArea(ox, oy)) {
             b = set(b, IN_CENTERING_AREA);
         }
+        // 19: in the centre area, |y| <= 12.5.
         if (Zones.inCentre(oy)) {
             b = set(b, IN_CENTRE_AREA);
         }
-        // 20-22: exactly one third holds him.
+        // 20-22: exactly one third holds him: x' < -18.33 / between / x' > 18.33.
         b = set(b, IN_DEFENSIVE_THIRD + Zones.third(ox));
         // 23-25: the third of the known ball; none when the ball is not known.
         if (ballKnown) {
@@ -196,7 +204,8 @@ public final class Encoder {
         if (myGoalDist <= SHOOTING_RANGE) {
             b = set(b, IN_SHOOTING_RANGE);
         }
-        // 30: no known outfield opponent inside the triangle ball - near post - far post.
+        // 30: no known outfield opponent inside the triangle ball - near post - far post; with the
+        // ball not known, the triangle starts at the player himself (where he would shoot from).
         double sx = ballKnown ? bwx : me.x;
         double sy = ballKnown ? bwy : me.y;
         boolean clear = true;
@@ -221,7 +230,8 @@ public final class Encoder {
                 break;
             }
         }
-        // 32-35: his role.
+        // 32-35: his role, exactly one: goalkeeper, defender, midfielder, attacker (inputs 32-35 in
+        // the order of Role's constants GK, DEF, MID, ATT; InputsTest checks the order).
         b = set(b, I_AM_GOALKEEPER + me.role.ordinal());
         return b;
     }

@@ -85,6 +85,11 @@ class InputsTest {
         assertEquals(26, Inputs.CAN_PASS);
         assertEquals(32, Inputs.I_AM_GOALKEEPER);
         assertEquals(35, Inputs.I_AM_ATTACKER);
+        // The encoder sets input 32 + the role's ordinal: the roles' order is the inputs'.
+        assertEquals(Inputs.I_AM_GOALKEEPER, Inputs.I_AM_GOALKEEPER + qsoccer.match.Role.GK.ordinal());
+        assertEquals(Inputs.I_AM_DEFENDER, Inputs.I_AM_GOALKEEPER + qsoccer.match.Role.DEF.ordinal());
+        assertEquals(Inputs.I_AM_MIDFIELDER, Inputs.I_AM_GOALKEEPER + qsoccer.match.Role.MID.ordinal());
+        assertEquals(Inputs.I_AM_ATTACKER, Inputs.I_AM_GOALKEEPER + qsoccer.match.Role.ATT.ordinal());
     }
 
     @Test
