@@ -96,6 +96,16 @@ public final class Main {
         return sb.toString();
     }
 
+    /**
+     * For the window commands, once the window opens: an exception on the Swing event thread (a
+     * bug in a painter, say) prints one line on stderr, as every other error does, instead of a
+     * stack trace; the window stays open.
+     */
+    static void oneLineForWindowErrors(String command, PrintStream err) {
+        Thread.setDefaultUncaughtExceptionHandler((t, e) ->
+                err.println(oneLine("qsoccer " + command + ": internal error on " + t.getName() + ": " + e)));
+    }
+
     private static List<String> names() {
         return commands().stream().map(Command::name).toList();
     }

@@ -38,6 +38,7 @@ final class ViewCommand implements Command {
         // Load before any window exists, so that a bad file is one line on stderr and exit code 2.
         Replay r = ReplayFiles.positional(o, name());
         Viewer.requireDisplay();
+        Main.oneLineForWindowErrors(name(), err);
         Viewer.showAndWait(r, "qsoccer - " + Path.of(o.positional().get(0)).getFileName());
         return 0;
     }

@@ -55,6 +55,7 @@ final class WatchCommand implements Command {
         Teams.fill(policies, 0, home, "home", o.string("home", "rule"));
         Teams.fill(policies, Match.TEAM_SIZE, away, "away", o.string("away", "rule"));
         Viewer.requireDisplay();
+        Main.oneLineForWindowErrors(name(), err);
         LiveMatch live = new LiveMatch(new Simulation(home, away, minutes, seed, policies), seed).start();
         try {
             Viewer.showAndWait(live, "qsoccer - live, seed " + seed);
