@@ -138,12 +138,15 @@ public final class NetworkFile {
         }
         double[] v = new double[f.length];
         for (int i = 0; i < f.length; i++) {
+            String t = f[i];
+            boolean nonFinite = t.equals("NaN") || t.matches("[+-]?Infinity");
             try {
-                v[i] = Numbers.decimal(f[i]);
+                v[i] = nonFinite ? Double.parseDouble(t) : Numbers.decimal(t);
             } catch (NumberFormatException e) {
                 throw in.bad("line " + in.number + ", field " + (i + 1) + ": not a number: '"
-                        + clip(f[i]) + "'");
+                        + clip(t) + "'");
             }
+            // What numpy or Double.toString writes for a weight that diverged: named as such.
             if (!Double.isFinite(v[i])) {
                 throw in.bad("line " + in.number + ", field " + (i + 1) + ": not a finite number: " + f[i]);
             }
