@@ -232,7 +232,20 @@ public final class ModelFolder {
         if (!Files.isRegularFile(manifest)) {
             throw new BadInputException(dir + " is not a model folder (no " + MANIFEST + ")");
         }
-        Properties p = new Properties();
+        // A key given twice (a hand edit appended below the old line) is refused, not read as the
+        // last one: which of the two the user meant cannot be told.
+        Properties p = new Properties() {
+            private static final long serialVersionUID = 1L;
+
+            @Override
+            public synchronized Object put(Object key, Object value) {
+                Object old = super.put(key, value);
+                if (old != null) {
+                    throw new BadInputException(manifest + ": " + key + " is given twice");
+                }
+                return null;
+            }
+        };
         try {
             String text = Files.readString(manifest, StandardCharsets.UTF_8);
             if (text.isEmpty()) {

@@ -190,5 +190,7 @@ class ModelFolderTest {
         assertEquals(manifest + ": truncated (its last line has no line end)", refusal(dir));
         Files.writeString(manifest, "");
         assertEquals(manifest + ": empty", refusal(dir));
+        Files.writeString(manifest, text + "seed=5\n");
+        assertEquals(manifest + ": seed is given twice", refusal(dir));
     }
 }
