@@ -1,0 +1,80 @@
+package qsoccer.experiment;
+
+import java.nio.file.Path;
+import java.util.LinkedHashMap;
+import java.util.Map;
+
+import qsoccer.io.BadInputException;
+import qsoccer.io.Numbers;
+
+/**
+ * The arguments an output folder records ({@code experiment.properties}) set against this run's:
+ * a resumed run must be the same experiment.
+ */
+final class RecordedArguments {
+    private RecordedArguments() {}
+
+    /**
+     * Refuses a folder whose recorded arguments differ from this run's, naming the first that
+     * differs, or whose record is damaged; accepts one that differs only in how a number is
+     * written (a hand-edited {@code minutes=1} for {@code 1.0}).
+     */
+    static void requireSame(Path out, Path args, String have, String want) {
+        Map<String, String> wanted = keyValues(want);
+        Map<String, String> had = keyValues(have);
+        String damaged = !have.startsWith("# qsoccer experiment\n") ? "its first line is not \"# qsoccer experiment\""
+                : had == null ? "a line is not key=value"
+                : !had.keySet().equals(wanted.keySet()) ? "it has the keys " + had.keySet() + ", expected " + wanted.keySet()
+                : null;
+        if (damaged == null) {
+            for (Map.Entry<String, String> e : wanted.entrySet()) {
+                String key = e.getKey();
+                String there = had.get(key);
+                Object a = argumentValue(key, there);
+                if (a == null) {
+                    damaged = key + "=" + there + " is not a valid value";
+                    break;
+                }
+                if (!a.equals(argumentValue(key, e.getValue()))) {
+                    throw new BadInputException("--out: " + out + " holds results of other arguments (" + key + "="
+                            + there + " there, " + e.getValue() + " here; see " + args
+                            + "); use another --out, or delete the folder to start again");
+                }
+            }
+        }
+        if (damaged != null) {
+            throw new BadInputException("--out: " + args + " is damaged (" + damaged
+                    + "); delete the folder to start again");
+        }
+    }
+
+    /** The {@code key=value} lines after the first, or null if a line is neither. */
+    private static Map<String, String> keyValues(String text) {
+        Map<String, String> m = new LinkedHashMap<>();
+        String[] lines = text.split("\n", -1);
+        for (int i = 1; i < lines.length; i++) {
+            String line = lines[i];
+            if (line.isEmpty() && i == lines.length - 1) {
+                break;
+            }
+            int eq = line.indexOf('=');
+            if (eq <= 0 || m.put(line.substring(0, eq), line.substring(eq + 1)) != null) {
+                return null;
+            }
+        }
+        return m;
+    }
+
+    /** A recorded argument as a comparable value: a number for the numeric keys; null if malformed. */
+    private static Object argumentValue(String key, String v) {
+        try {
+            return switch (key) {
+                case "variants" -> v;
+                case "minutes" -> Double.valueOf(Numbers.decimal(v.strip()) + 0.0);
+                default -> Long.valueOf(Long.parseLong(v.strip()));
+            };
+        } catch (NumberFormatException e) {
+            return null;
+        }
+    }
+}
