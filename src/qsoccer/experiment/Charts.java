@@ -69,7 +69,7 @@ public final class Charts {
     public static void learningCurve(List<ResultRow> rows, List<String> variants, Path file) {
         List<Series> s = series(rows, variants, ResultRow::winRate);
         draw(s, references(rows, ResultRow::winRate), "Win rate against the rule-based team", "training matches",
-                "win rate", 0, 1, PERCENT, file);
+                new YAxis("win rate", 0, 1, 10, PERCENT, PERCENT), file);
     }
 
     /**
@@ -93,11 +93,20 @@ public final class Charts {
             lo = Math.min(lo, r);
             hi = Math.max(hi, r);
         }
-        // Whole goals at both ends (at least one each way), so the ten grid lines fall on tenths.
+        // Whole goals at both ends (at least one each way) and a grid line per goal, or per two
+        // goals on a tall axis, so that 0 is always on one.
         double yMin = Math.min(-1, Math.floor(lo));
         double yMax = Math.max(1, Math.ceil(hi));
+        int span = (int) (yMax - yMin);
+        if (span > 10 && span % 2 == 1) {
+            yMin--;
+            span++;
+        }
         draw(s, refs, "Goal difference per match against the rule-based team", "training matches",
-                "goals for minus against, per match", yMin, yMax, v -> String.format(Locale.ROOT, "%+.1f", v), file);
+                new YAxis("goals for minus against, per match", yMin, yMax, span > 10 ? span / 2 : span,
+                        v -> v == 0 ? "0" : String.format(Locale.ROOT, "%+.0f", v),
+                        v -> String.format(Locale.ROOT, "%+.2f", v)),
+                file);
     }
 
     /** The rule and random teams' mean of a figure, for dashed reference lines. */
@@ -126,7 +135,8 @@ public final class Charts {
             }
         }
         draw(s, Map.of(), "Knowledge: distinct training data gathered by Q-learning", "training matches",
-                "knowledge (distinct data)", 0, niceCeil(max), null, file);
+                new YAxis("knowledge (distinct data)", 0, niceCeil(max), 10,
+                        v -> String.format(Locale.ROOT, "%,.0f", v), null), file);
     }
 
     static double niceCeil(double v) {
@@ -139,9 +149,29 @@ public final class Charts {
         return 10 * p;
     }
 
-    private static void draw(List<Series> series, Map<String, Double> refs, String title, String xLabel,
-                             String yLabel, double yMin, double yMax, DoubleFunction<String> values, Path file) {
-        // values: how a chart with bands and reference lines writes its numbers; null for a count.
+    /**
+     * The vertical axis: its label and range, the grid's intervals, how a grid line's value and a
+     * reference line's value in the legend are written (a null legend format: a chart of counts,
+     * without reference lines or the bands' note).
+     */
+    private record YAxis(String label, double min, double max, int lines, DoubleFunction<String> tick,
+                         DoubleFunction<String> legend) {}
+
+    /** The least of 1, 2, 5, 10, 20, 50, ... that is at least {@code v}: a step for axis ticks. */
+    static double niceStep(double v) {
+        double p = Math.pow(10, Math.floor(Math.log10(Math.max(v, 1e-9))));
+        for (double m : new double[] {1, 2, 5, 10}) {
+            if (m * p >= v - 1e-9) {
+                return m * p;
+            }
+        }
+        return 10 * p;
+    }
+
+    private static void draw(List<Series> series, Map<String, Double> refs, String title, String xLabel, YAxis axis,
+                             Path file) {
+        final double yMin = axis.min();
+        final double yMax = axis.max();
         BufferedImage img = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
         Graphics2D g = img.createGraphics();
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
@@ -167,18 +197,19 @@ public final class Charts {
         g.setFont(new Font(Font.SANS_SERIF, Font.PLAIN, 16));
         FontMetrics fm = g.getFontMetrics();
         // Grid and axes.
-        for (int k = 0; k <= 10; k++) {
-            double y = yMin + (yMax - yMin) * k / 10;
+        for (int k = 0; k <= axis.lines(); k++) {
+            double y = yMin + (yMax - yMin) * k / axis.lines();
             int yy = (int) py.applyAsDouble(y);
             g.setColor(new Color(0xE6E6E6));
             g.drawLine(left, yy, right, yy);
             g.setColor(Color.DARK_GRAY);
-            String lab = values != null ? values.apply(y) : String.format(Locale.ROOT, "%,.0f", y);
+            String lab = axis.tick().apply(y);
             g.drawString(lab, left - 12 - fm.stringWidth(lab), yy + 5);
         }
-        int ticks = (int) Math.min(10, xMax);
-        for (int k = 0; k <= ticks; k++) {
-            double x = xMax * k / ticks;
+        // Ticks at round numbers of training matches (0, 10, 20 ...), at most about ten.
+        double step = Math.max(1, niceStep(xMax / 10));
+        for (int k = 0; k * step <= xMax + 1e-9; k++) {
+            double x = k * step;
             int xx = (int) px.applyAsDouble(x);
             g.setColor(new Color(0xE6E6E6));
             g.drawLine(xx, top, xx, bottom);
@@ -199,7 +230,7 @@ public final class Charts {
         g.drawString(xLabel, (left + right) / 2 - fm.stringWidth(xLabel) / 2, bottom + 55);
         Graphics2D gy = (Graphics2D) g.create();
         gy.rotate(-Math.PI / 2);
-        gy.drawString(yLabel, -(top + bottom) / 2 - fm.stringWidth(yLabel) / 2, 22);
+        gy.drawString(axis.label(), -(top + bottom) / 2 - fm.stringWidth(axis.label()) / 2, 22);
         gy.dispose();
         // Bands, then lines.
         int legendY = top + 10;
@@ -246,10 +277,10 @@ public final class Charts {
             g.drawLine(left, yy, right, yy);
             g.drawLine(right + 25, legendY - 7, right + 55, legendY - 7);
             g.setColor(Color.BLACK);
-            g.drawString(ref.getKey() + " (" + values.apply(ref.getValue()) + ")", right + 65, legendY);
+            g.drawString(ref.getKey() + " (" + axis.legend().apply(ref.getValue()) + ")", right + 65, legendY);
             legendY += 28;
         }
-        if (values != null && !series.isEmpty()) {
+        if (axis.legend() != null && !series.isEmpty()) {
             g.setColor(Color.DARK_GRAY);
             g.setFont(new Font(Font.SANS_SERIF, Font.ITALIC, 14));
             g.drawString("bands: 95 % over seeds", right + 25, legendY + 10);

@@ -43,6 +43,16 @@ class ChartsTest {
         assertEquals(0, img.getRGB(LEFT + 5, y(0, -4, 1)) & 0xFFFFFF, "the rule team's dashed line at 0 (its first dash)");
     }
 
+    @Test
+    void ticksFallOnRoundNumbers() {
+        assertEquals(1, Charts.niceStep(0.6));
+        assertEquals(1, Charts.niceStep(1));
+        assertEquals(2, Charts.niceStep(1.2));
+        assertEquals(10, Charts.niceStep(7));
+        assertEquals(50, Charts.niceStep(30));
+        assertEquals(100, Charts.niceStep(100));
+    }
+
     private static int x(double v, double max) {
         return (int) (LEFT + (RIGHT - LEFT) * v / max);
     }
