@@ -262,6 +262,12 @@ public final class ExperimentRunner {
             TeamSheet away = TeamSheet.defaultAway();
             Path state = stateDir(name, seed);
             ModelFolder.recover(state);
+            if (finished(state)) {
+                // Nothing left to do: not even loading the model, the slow part of a rerun that
+                // only redraws the charts.
+                advance((long) config.blocks() * (2L * config.trainPerBlock() + config.evalMatches()), name);
+                return;
+            }
             LearningTeam team = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
                     ? ModelFolder.load(state, home) : new LearningTeam(variant, home, runSeed());
             // Cores the jobs leave idle (fewer threads than cores) retrain the networks; the
@@ -317,12 +323,27 @@ public final class ExperimentRunner {
             }
         }
 
+        /** Whether every row, the model and (for the first seed) the replay of this job are there. */
+        boolean finished(Path state) {
+            for (int block = 1; block <= config.blocks(); block++) {
+                if (!hasRow(name, seed + 1, block)) {
+                    return false;
+                }
+            }
+            return Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
+                    && (seed != 0 || keeper == null || Files.exists(replayFile()));
+        }
+
+        Path replayFile() {
+            return out.resolve("replays").resolve(name + ".qsr");
+        }
+
         /**
          * Records the first evaluation match of the last block again (same seed, same greedy
          * team: the same match) with the outputs behind each choice, for the viewer.
          */
         void keepReplay(LearningTeam team, TeamSheet home, TeamSheet away) {
-            Path file = out.resolve("replays").resolve(name + ".qsr");
+            Path file = replayFile();
             if (Files.exists(file)) {
                 return;
             }
