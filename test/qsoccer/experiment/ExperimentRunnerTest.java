@@ -87,6 +87,23 @@ class ExperimentRunnerTest {
     }
 
     @Test
+    void aFinishedRunIsNotPlayedOrLoadedAgain() throws IOException {
+        Path dir = tmp.resolve("done");
+        ExperimentConfig small = new ExperimentConfig(List.of(Variant.PLAIN), 1, 1, 1, 1, 0.25, 5);
+        new ExperimentRunner(small, dir, 1, null).run();
+        String csv = Files.readString(dir.resolve("results.csv"));
+        // A model a rerun would refuse if it loaded it: the finished job is left alone instead.
+        try (var files = Files.list(dir.resolve("models/plain-seed1"))) {
+            for (Path f : files.filter(f -> f.getFileName().toString().startsWith("experience-")).toList()) {
+                Files.writeString(f, "damaged");
+            }
+        }
+        List<ResultRow> rows = new ExperimentRunner(small, dir, 1, null).run();
+        assertEquals(3, rows.size(), "rule, random and plain's one block");
+        assertEquals(csv, Files.readString(dir.resolve("results.csv")));
+    }
+
+    @Test
     void aDamagedArgumentsFileIsNamedAsSuchAndANumberWrittenAnotherWayIsTheSame() throws IOException {
         Path dir = tmp.resolve("args");
         ExperimentConfig small = new ExperimentConfig(List.of(Variant.PLAIN), 1, 1, 1, 1, 1, 5);
