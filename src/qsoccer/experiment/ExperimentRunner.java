@@ -268,16 +268,13 @@ public final class ExperimentRunner {
                 advance((long) config.blocks() * (2L * config.trainPerBlock() + config.evalMatches()), name);
                 return;
             }
-            LearningTeam team = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
+            LearningTeam loaded = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
                     ? ModelFolder.load(state, home) : new LearningTeam(variant, home, runSeed());
-            // Cores the jobs leave idle (fewer threads than cores) retrain the networks; the
-            // result is the same on any number.
-            team.retrainThreads(Math.max(1, Runtime.getRuntime().availableProcessors() / threads));
             // A resumed team must be the one this job saved, not a model copied in by hand.
-            String foreign = !team.variant().equals(variant) ? "a " + team.variant().name() + " model"
-                    : team.seed() != runSeed() ? "a model of another seed (" + team.seed() + ")"
-                    : team.matchesTrained() > config.trainingMatches()
-                            ? "a model of " + team.matchesTrained() + " matches, more than the experiment's "
+            String foreign = !loaded.variant().equals(variant) ? "a " + loaded.variant().name() + " model"
+                    : loaded.seed() != runSeed() ? "a model of another seed (" + loaded.seed() + ")"
+                    : loaded.matchesTrained() > config.trainingMatches()
+                            ? "a model of " + loaded.matchesTrained() + " matches, more than the experiment's "
                                     + config.trainingMatches()
                             : null;
             if (foreign != null) {
@@ -285,6 +282,18 @@ public final class ExperimentRunner {
                         + " seed " + (seed + 1) + "; delete the folder to start again");
             }
             int t = config.trainPerBlock();
+            int firstMissing = 1;
+            while (firstMissing <= config.blocks() && hasRow(name, seed + 1, firstMissing)) {
+                firstMissing++;
+            }
+            // A model trained past a block whose row is missing (results.csv lost or cut short)
+            // cannot give that row: start again from nothing, and the same seeds rebuild the same
+            // team, block by block.
+            final LearningTeam team = firstMissing <= config.blocks() && loaded.matchesTrained() > firstMissing * t
+                    ? new LearningTeam(variant, home, runSeed()) : loaded;
+            // Cores the jobs leave idle (fewer threads than cores) retrain the networks; the
+            // result is the same on any number.
+            team.retrainThreads(Math.max(1, Runtime.getRuntime().availableProcessors() / threads));
             for (int block = 1; block <= config.blocks(); block++) {
                 boolean trained = team.matchesTrained() >= block * t;
                 if (trained && hasRow(name, seed + 1, block)) {
@@ -323,14 +332,20 @@ public final class ExperimentRunner {
             }
         }
 
-        /** Whether every row, the model and (for the first seed) the replay of this job are there. */
+        /**
+         * Whether every row, the final model and (for the first seed) the replay of this job are
+         * there. The model is judged by its manifest alone (its variant, seed and matches), which
+         * is cheap; a model saved half way through a rebuild is not final.
+         */
         boolean finished(Path state) {
             for (int block = 1; block <= config.blocks(); block++) {
                 if (!hasRow(name, seed + 1, block)) {
                     return false;
                 }
             }
-            return Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
+            ModelFolder.Header h = ModelFolder.header(state);
+            return h != null && h.variant().equals(name) && h.seed() == runSeed()
+                    && h.matchesTrained() == config.trainingMatches()
                     && (seed != 0 || keeper == null || Files.exists(replayFile()));
         }
 

@@ -219,19 +219,11 @@ public final class ModelFolder {
         return Double.isNaN(d) ? "" : String.format(Locale.ROOT, "%.6f", d);
     }
 
-    /** Reads a model saved by {@link #save} for a team of this sheet; every problem is one line. */
-    public static LearningTeam load(Path dir, TeamSheet sheet) {
-        recover(dir);
-        if (Files.isRegularFile(dir)) {
-            throw new BadInputException(dir + " is a file, not a model folder");
-        }
-        if (!Files.isDirectory(dir)) {
-            throw new BadInputException("model folder " + dir + " does not exist");
-        }
-        Path manifest = dir.resolve(MANIFEST);
-        if (!Files.isRegularFile(manifest)) {
-            throw new BadInputException(dir + " is not a model folder (no " + MANIFEST + ")");
-        }
+    /**
+     * The manifest's keys and values, refused in one line if the file is empty, cut short, not
+     * readable or names a key twice.
+     */
+    private static Properties readManifest(Path manifest) {
         // A key given twice (a hand edit appended below the old line) is refused, not read as the
         // last one: which of the two the user meant cannot be told.
         Properties p = new Properties() {
@@ -261,6 +253,45 @@ public final class ModelFolder {
             // Properties.load: a malformed \\uXXXX escape.
             throw new BadInputException(manifest + ": cannot read: " + e.getMessage());
         }
+        return p;
+    }
+
+    /** What a saved model's manifest says of it, read without its experience or its networks. */
+    public record Header(String variant, long seed, int matchesTrained) {}
+
+    /**
+     * The header of the model in {@code dir}: cheap, for a caller that only needs to know which
+     * model is there (an experiment deciding whether a job is done); null when the folder holds
+     * no manifest or one that does not read.
+     */
+    public static Header header(Path dir) {
+        Path manifest = dir.resolve(MANIFEST);
+        if (!Files.isRegularFile(manifest)) {
+            return null;
+        }
+        try {
+            Properties p = readManifest(manifest);
+            return new Header(required(p, manifest, "variant"), longValue(p, manifest, "seed"),
+                    intValue(p, manifest, "matches_trained"));
+        } catch (BadInputException e) {
+            return null;
+        }
+    }
+
+    /** Reads a model saved by {@link #save} for a team of this sheet; every problem is one line. */
+    public static LearningTeam load(Path dir, TeamSheet sheet) {
+        recover(dir);
+        if (Files.isRegularFile(dir)) {
+            throw new BadInputException(dir + " is a file, not a model folder");
+        }
+        if (!Files.isDirectory(dir)) {
+            throw new BadInputException("model folder " + dir + " does not exist");
+        }
+        Path manifest = dir.resolve(MANIFEST);
+        if (!Files.isRegularFile(manifest)) {
+            throw new BadInputException(dir + " is not a model folder (no " + MANIFEST + ")");
+        }
+        Properties p = readManifest(manifest);
         int version = intValue(p, manifest, "format_version");
         if (version > FORMAT_VERSION) {
             throw new BadInputException(manifest + ": format version " + version + " is newer than this qsoccer reads ("

@@ -87,6 +87,39 @@ class ExperimentRunnerTest {
     }
 
     @Test
+    void aModelBehindItsRowsIsTrainedOnAndLostRowsComeBackTheSame() throws IOException {
+        ExperimentConfig two = new ExperimentConfig(List.of(Variant.PLAIN), 1, 2, 1, 1, 0.25, 5);
+        ExperimentConfig one = new ExperimentConfig(List.of(Variant.PLAIN), 1, 1, 1, 1, 0.25, 5);
+        Path dir = tmp.resolve("behind");
+        new ExperimentRunner(two, dir, 1, null).run();
+        String csv = Files.readString(dir.resolve("results.csv"));
+        Path model = dir.resolve("models/plain-seed1");
+        String manifest = Files.readString(model.resolve("manifest.properties"));
+        // The model after block 1 in place of the last one, as a rebuild stopped half way leaves it.
+        Path early = tmp.resolve("early");
+        new ExperimentRunner(one, early, 1, null).run();
+        try (var files = Files.list(model)) {
+            for (Path f : files.toList()) {
+                Files.delete(f);
+            }
+        }
+        try (var files = Files.list(early.resolve("models/plain-seed1"))) {
+            for (Path f : files.toList()) {
+                Files.copy(f, model.resolve(f.getFileName()));
+            }
+        }
+        new ExperimentRunner(two, dir, 1, null).run();
+        assertEquals(manifest, Files.readString(model.resolve("manifest.properties")), "trained on to the last block");
+        assertEquals(csv, Files.readString(dir.resolve("results.csv")));
+        // results.csv lost but the last model kept (a power cut): the rows come back as they were,
+        // not from the last model.
+        Files.writeString(dir.resolve("results.csv"), "");
+        new ExperimentRunner(two, dir, 1, null).run();
+        assertEquals(csv, Files.readString(dir.resolve("results.csv")));
+        assertEquals(manifest, Files.readString(model.resolve("manifest.properties")));
+    }
+
+    @Test
     void aFinishedRunIsNotPlayedOrLoadedAgain() throws IOException {
         Path dir = tmp.resolve("done");
         ExperimentConfig small = new ExperimentConfig(List.of(Variant.PLAIN), 1, 1, 1, 1, 0.25, 5);
