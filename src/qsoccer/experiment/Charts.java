@@ -74,7 +74,9 @@ public final class Charts {
 
     /**
      * The goal difference per match against the rule team, as the learning curve draws the win
-     * rate. The axis spans every band and reference line, and always 0.
+     * rate. The axis spans every mean and reference line, and always 0, with half a goal to
+     * spare; a band wider than that is cut at the axis (with two seeds a 95 % band is 12.7
+     * standard errors wide each way and would squash the curves).
      */
     public static void goalDifference(List<ResultRow> rows, List<String> variants, Path file) {
         List<Series> s = series(rows, variants, ResultRow::goalDifferencePerMatch);
@@ -83,30 +85,34 @@ public final class Charts {
         double hi = 0;
         for (Series x : s) {
             for (Stats.Interval i : x.y()) {
-                if (i != null) {
-                    lo = Math.min(lo, i.low());
-                    hi = Math.max(hi, i.high());
+                if (i != null && Double.isFinite(i.mean())) {
+                    lo = Math.min(lo, i.mean());
+                    hi = Math.max(hi, i.mean());
                 }
             }
         }
         for (double r : refs.values()) {
-            lo = Math.min(lo, r);
-            hi = Math.max(hi, r);
+            if (Double.isFinite(r)) {
+                lo = Math.min(lo, r);
+                hi = Math.max(hi, r);
+            }
         }
-        // Whole goals at both ends (at least one each way) and a grid line per goal, or per two
-        // goals on a tall axis, so that 0 is always on one.
-        double yMin = Math.min(-1, Math.floor(lo));
-        double yMax = Math.max(1, Math.ceil(hi));
-        int span = (int) (yMax - yMin);
-        if (span > 10 && span % 2 == 1) {
-            yMin--;
-            span++;
-        }
+        // Grid lines on whole goals, one per 1, 2, 5 ... goals so that there are at most ten,
+        // with both ends on one, so that 0 is always on a line.
+        double step = Math.max(1, niceStep((Math.ceil(hi + 0.5) - Math.floor(lo - 0.5)) / 10));
+        double yMin = Math.min(-step, Math.floor((lo - 0.5) / step) * step);
+        double yMax = Math.max(step, Math.ceil((hi + 0.5) / step) * step);
+        int lines = (int) Math.round((yMax - yMin) / step);
         draw(s, refs, "Goal difference per match against the rule-based team", "training matches",
-                new YAxis("goals for minus against, per match", yMin, yMax, span > 10 ? span / 2 : span,
-                        v -> v == 0 ? "0" : String.format(Locale.ROOT, "%+.0f", v),
-                        v -> String.format(Locale.ROOT, "%+.2f", v)),
+                new YAxis("goals for minus against, per match", yMin, yMax, lines,
+                        v -> Math.abs(v) < 1e-9 ? "0" : String.format(Locale.ROOT, "%+.0f", v), Charts::signed),
                 file);
+    }
+
+    /** A goal difference to two decimals with its sign, and 0.00 for one that rounds to zero. */
+    static String signed(double v) {
+        String t = String.format(Locale.ROOT, "%+.2f", v);
+        return t.equals("-0.00") || t.equals("+0.00") ? "0.00" : t;
     }
 
     /** The rule and random teams' mean of a figure, for dashed reference lines. */
@@ -280,7 +286,9 @@ public final class Charts {
             g.drawString(ref.getKey() + " (" + axis.legend().apply(ref.getValue()) + ")", right + 65, legendY);
             legendY += 28;
         }
-        if (axis.legend() != null && !series.isEmpty()) {
+        boolean bands = series.stream().anyMatch(x -> java.util.Arrays.stream(x.y())
+                .anyMatch(i -> i != null && i.high() > i.low()));
+        if (axis.legend() != null && bands) {
             g.setColor(Color.DARK_GRAY);
             g.setFont(new Font(Font.SANS_SERIF, Font.ITALIC, 14));
             g.drawString("bands: 95 % over seeds", right + 25, legendY + 10);

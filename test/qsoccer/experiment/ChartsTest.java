@@ -44,6 +44,14 @@ class ChartsTest {
     }
 
     @Test
+    void referenceValuesNeverShowMinusZero() {
+        assertEquals("0.00", Charts.signed(-0.004));
+        assertEquals("0.00", Charts.signed(0));
+        assertEquals("-0.01", Charts.signed(-0.01));
+        assertEquals("+2.50", Charts.signed(2.5));
+    }
+
+    @Test
     void ticksFallOnRoundNumbers() {
         assertEquals(1, Charts.niceStep(0.6));
         assertEquals(1, Charts.niceStep(1));
