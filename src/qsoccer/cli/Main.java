@@ -72,10 +72,11 @@ public final class Main {
     }
 
     /**
-     * The message with every control character written as an escape ({@code \n}, {@code \t}, or
-     * a backslash, {@code u} and four hex digits), so that a value quoted from the command line
-     * or a damaged file (a newline, raw bytes) cannot spread the one line of an error over
-     * several or garble the terminal.
+     * The message with every control or format character written as an escape ({@code \n},
+     * {@code \t}, or a backslash, {@code u} and four hex digits), so that a value quoted from the
+     * command line or a damaged file (a newline, raw bytes) cannot spread the one line of an
+     * error over several or garble the terminal. A backslash itself stays as it is, since paths
+     * may hold one; so {@code \n} in a message can also be a backslash and an n.
      */
     static String oneLine(String message) {
         StringBuilder sb = new StringBuilder(message.length());
@@ -87,7 +88,10 @@ public final class Main {
                 sb.append("\\r");
             } else if (c == '\t') {
                 sb.append("\\t");
-            } else if (Character.isISOControl(c) || c == '\u2028' || c == '\u2029') {
+            } else if (Character.isISOControl(c) || Character.getType(c) == Character.FORMAT
+                    || c == '\u2028' || c == '\u2029') {
+                // Format characters too (a right-to-left override, a zero-width space): they can
+                // reorder or hide the text around them on a terminal.
                 sb.append(String.format("\\u%04x", (int) c));
             } else {
                 sb.append(c);
@@ -97,13 +101,17 @@ public final class Main {
     }
 
     /**
-     * For the window commands, once the window opens: an exception on the Swing event thread (a
-     * bug in a painter, say) prints one line on stderr, as every other error does, instead of a
-     * stack trace; the window stays open.
+     * For the window commands, once the window opens: an exception that no thread catches (on
+     * the Swing event thread, a bug in a painter, say) prints one line on stderr with the place
+     * it was thrown, as every other error prints one line, instead of a stack trace; the window
+     * stays open.
      */
     static void oneLineForWindowErrors(String command, PrintStream err) {
-        Thread.setDefaultUncaughtExceptionHandler((t, e) ->
-                err.println(oneLine("qsoccer " + command + ": internal error on " + t.getName() + ": " + e)));
+        Thread.setDefaultUncaughtExceptionHandler((t, e) -> {
+            StackTraceElement[] at = e.getStackTrace();
+            err.println(oneLine("qsoccer " + command + ": internal error on " + t.getName() + ": " + e
+                    + (at.length > 0 ? " at " + at[0] : "")));
+        });
     }
 
     private static List<String> names() {

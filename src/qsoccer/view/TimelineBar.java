@@ -68,7 +68,17 @@ final class TimelineBar extends JComponent {
     }
 
     /** Draws the timeline of {@code playback} into any {@code g}, {@code w} x {@code h} pixels from its origin. */
-    static void paint(Graphics2D g, Playback playback, int w, int h) {
+    static void paint(Graphics2D target, Playback playback, int w, int h) {
+        // On a copy: the caller's graphics keep their colour, hints and stroke.
+        Graphics2D g = (Graphics2D) target.create();
+        try {
+            paintOn(g, playback, w, h);
+        } finally {
+            g.dispose();
+        }
+    }
+
+    private static void paintOn(Graphics2D g, Playback playback, int w, int h) {
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         FrameSource src = playback.source();
         g.setColor(Palette.SCOREBOARD);

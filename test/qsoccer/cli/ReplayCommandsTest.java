@@ -129,6 +129,7 @@ class ReplayCommandsTest {
     }
 
     @Test
+    @org.junit.jupiter.api.Timeout(60)
     void aPipeInPlaceOfAReplayIsRefusedNotWaitedOn() throws Exception {
         Path fifo = dir.resolve("pipe.qsr");
         Process mk;
