@@ -75,11 +75,7 @@ class ExperimentRunnerTest {
         new ExperimentRunner(small, dir, 1, null).run();
         String csv = Files.readString(dir.resolve("results.csv"));
         String manifest = Files.readString(dir.resolve("models/plain-seed1/manifest.properties"));
-        try (var files = Files.walk(dir.resolve("models"))) {
-            for (Path f : files.sorted(java.util.Comparator.reverseOrder()).toList()) {
-                Files.delete(f);
-            }
-        }
+        replaceModel(dir.resolve("models/plain-seed1"), null);
         new ExperimentRunner(small, dir, 1, null).run();
         assertEquals(csv, Files.readString(dir.resolve("results.csv")), "the same rows, none twice");
         assertEquals(manifest, Files.readString(dir.resolve("models/plain-seed1/manifest.properties")),
@@ -98,16 +94,7 @@ class ExperimentRunnerTest {
         // The model after block 1 in place of the last one, as a rebuild stopped half way leaves it.
         Path early = tmp.resolve("early");
         new ExperimentRunner(one, early, 1, null).run();
-        try (var files = Files.list(model)) {
-            for (Path f : files.toList()) {
-                Files.delete(f);
-            }
-        }
-        try (var files = Files.list(early.resolve("models/plain-seed1"))) {
-            for (Path f : files.toList()) {
-                Files.copy(f, model.resolve(f.getFileName()));
-            }
-        }
+        replaceModel(model, early.resolve("models/plain-seed1"));
         new ExperimentRunner(two, dir, 1, null).run();
         assertEquals(manifest, Files.readString(model.resolve("manifest.properties")), "trained on to the last block");
         assertEquals(csv, Files.readString(dir.resolve("results.csv")));
@@ -163,13 +150,7 @@ class ExperimentRunnerTest {
         Path results = dir.resolve("results.csv");
         List<String> lines = Files.readAllLines(results);
         // A proposed model copied in place of the plain one, whose last row is gone.
-        Path plain = dir.resolve("models/plain-seed1");
-        for (Path f : Files.list(plain).toList()) {
-            Files.delete(f);
-        }
-        for (Path f : Files.list(dir.resolve("models/proposed-seed1")).toList()) {
-            Files.copy(f, plain.resolve(f.getFileName()));
-        }
+        replaceModel(dir.resolve("models/plain-seed1"), dir.resolve("models/proposed-seed1"));
         Files.write(results, lines.subList(0, lines.size() - 1));
         BadInputException e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("holds a proposed model"), e.getMessage());
@@ -188,5 +169,21 @@ class ExperimentRunnerTest {
         Files.write(results, List.of(lines.get(0), lines.get(3), lines.get(3)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("results.csv:3: a second row for proposed seed 1 block "), e.getMessage());
+    }
+
+    /** Empties a model folder and, unless {@code from} is null, copies another model's files into it. */
+    private static void replaceModel(Path model, Path from) throws IOException {
+        try (var files = Files.list(model)) {
+            for (Path f : files.toList()) {
+                Files.delete(f);
+            }
+        }
+        if (from != null) {
+            try (var files = Files.list(from)) {
+                for (Path f : files.toList()) {
+                    Files.copy(f, model.resolve(f.getFileName()));
+                }
+            }
+        }
     }
 }
