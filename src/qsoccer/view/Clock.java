@@ -14,9 +14,12 @@ public final class Clock {
         return String.format(Locale.ROOT, "%02d:%02d", s / 60, s % 60);
     }
 
-    /** Minutes, seconds and tenths, e.g. {@code 07:05.3}, for stepping frame by frame. */
+    /**
+     * Minutes, seconds and tenths, e.g. {@code 07:05.3}, for stepping frame by frame. Cut, not
+     * rounded, as {@link #format} cuts the seconds, so the two clocks never disagree.
+     */
     public static String precise(double seconds) {
-        long d = Math.round(Math.max(0, seconds) * 10);
+        long d = (long) Math.floor(Math.max(0, seconds) * 10 + 1e-6);
         return String.format(Locale.ROOT, "%02d:%02d.%d", d / 600, d / 10 % 60, d % 10);
     }
 

@@ -38,9 +38,10 @@ public final class InspectorText {
         b.append(String.format(Locale.ROOT, "<br>view range %.1f m, decides every %.2f s", body.viewRange,
                 body.decisionInterval));
         int now = f.action[i];
-        b.append("<p><b>Doing:</b> ").append(now != 0 ? actionName(now)
-                // The frame is recorded before the decisions of its moment: show one made then.
-                : d != null && d.time() >= f.time - 1e-9 ? actionName(d.action()) : "nothing yet").append("</p>");
+        // The frame is recorded before the decisions of its moment: a decision made then is what
+        // he does from now on, so it wins over the frame's action (else the two lines disagree).
+        b.append("<p><b>Doing:</b> ").append(d != null && d.time() >= f.time - 1e-9 ? actionName(d.action())
+                : now != 0 ? actionName(now) : "nothing yet").append("</p>");
 
         b.append("<p><b>Last decision</b>");
         if (d == null) {

@@ -47,6 +47,9 @@ final class TimelineBar extends JComponent {
     private void seekTo(int px) {
         double len = playback.source().info().length();
         double t = (px - PAD) / (double) Math.max(1, getWidth() - 2 * PAD) * len;
+        // Onto a frame, as stepping lands: a click falls between frames (a pixel is 0.4 s here).
+        double frame = playback.source().info().frameSeconds();
+        t = Math.round(t / frame) * frame;
         playback.seek(t);
         // The whole window shows the new time: pitch, clock and inspector, not only this bar.
         java.awt.Container top = getTopLevelAncestor();

@@ -199,6 +199,11 @@ public final class ViewerWindow {
         p.add(button("|<", "first frame (Home)", playback::home));
         p.add(button("<", "step back (Left; Shift: 5 s)", playback::stepBack));
         play.addActionListener(e -> act(playback::togglePlay));
+        // As wide as its wider label, so the buttons after it do not move at every toggle.
+        play.setText("Pause");
+        java.awt.Dimension wide = play.getPreferredSize();
+        play.setText("Play");
+        play.setPreferredSize(wide);
         p.add(play);
         p.add(button(">", "step forward (Right; Shift: 5 s)", playback::stepForward));
         p.add(button(">|", "last frame (End)", playback::end));

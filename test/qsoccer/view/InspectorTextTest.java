@@ -51,6 +51,32 @@ class InspectorTextTest {
         assertTrue(html.contains("<tr><td>&#9654;</td><td align=right>1.</td>"), "the choice is marked, first");
     }
 
+    @Test
+    void onTheFrameOfADecisionHeDoesWhatHeJustDecided() {
+        int i = 6;
+        Frame f = new Frame();
+        // The first decision of his that falls on a frame and changes what the frame shows.
+        for (double t = 1; t < 59; t = Math.round((t + 0.1) * 10) / 10.0) {
+            DecisionRecord d = REPLAY.decisionAt(i, t);
+            REPLAY.sample(t, f);
+            if (d != null && Math.abs(d.time() - t) < 1e-9 && f.action[i] != 0 && f.action[i] != d.action()) {
+                String html = InspectorText.html(REPLAY.info(), f, i, d);
+                String doing = html.substring(html.indexOf("<b>Doing:</b>"), html.indexOf("</p>", html.indexOf("<b>Doing:</b>")));
+                assertTrue(doing.contains(InspectorText.actionName(d.action())), doing + " at " + t);
+                return;
+            }
+        }
+        throw new AssertionError("no decision on a frame that changes the action in a minute");
+    }
+
+    @Test
+    void bothClocksCutTheSameWay() {
+        assertEquals("00:07", Clock.format(7.96));
+        assertEquals("00:07.9", Clock.precise(7.96));
+        assertEquals("01:05.3", Clock.precise(65.3));
+        assertEquals("00:08.0", Clock.precise(8.0));
+    }
+
     private static int legalMask(DecisionRecord d) {
         return Action.legalMask(d.input(Inputs.I_HAVE_BALL));
     }
