@@ -608,8 +608,8 @@ public final class Match {
         double attack = ((sliding ? a.fraction(Skill.SLIDING) : a.fraction(Skill.TACKLE))
                 + a.fraction(Skill.AGGRESSIVE) + a.fraction(Skill.STRENGTH) + a.fraction(Skill.DEFENSIVE)) / 4;
         double defend = (d.fraction(Skill.DRIBBLE) + d.fraction(Skill.BALANCE) + d.fraction(Skill.STRENGTH)) / 3;
-        // A carrier who shields the ball (body between it and the tackler) is harder to rob:
-        // from straight behind the odds drop by 0.15.
+        // A carrier who shields the ball (body between it and the tackler) is harder to rob: the
+        // odds drop by 0.15 (1 - cos) with the angle, from 0 face to face to 0.30 from straight behind.
         double toTackler = Math.atan2(t.y - c.y, t.x - c.x);
         double facing = Math.cos(Angles.diff(toTackler, c.heading));
         double pWin = 0.55 + 0.6 * (attack - defend) - 0.15 * (1 - facing);

@@ -59,6 +59,8 @@ final class Motion {
             double ddx = wvx - p.vx;
             double ddy = wvy - p.vy;
             double dv = Math.sqrt(ddx * ddx + ddy * ddy);
+            // 1.5 times the acceleration for changes of velocity (starts and turns); the arrival
+            // above plans its stop with the plain rate, which leaves a margin for that.
             double maxDv = p.acceleration * 1.5 * dt;
             if (dv > maxDv) {
                 ddx *= maxDv / dv;

@@ -75,7 +75,10 @@ public final class Player {
         this.role = sheet.role();
         this.skills = sheet.skills();
         double pace = skills.fraction(Skill.PACE);
-        // Pace: a slow player tops out at 6 m/s, the fastest at 9 m/s; reaching it takes 1.5-2.5 s.
+        // Pace: a slow player tops out at 6 m/s, the fastest at 9 m/s. Motion lets the velocity
+        // change by 1.5 times this acceleration per second (a sprint start: 1.1-1.3 s from a
+        // standstill to top speed, 1.15 s for the default sheet's player), and brakes at the
+        // plain rate so that he stops on his target.
         topSpeed = 6.0 + 3.0 * pace;
         acceleration = 3.0 + 2.0 * pace + 0.5 * skills.fraction(Skill.STRENGTH);
         // Balance: 300-600 degrees per second.
