@@ -90,8 +90,9 @@ public final class InspectorText {
     private static void scores(StringBuilder b, DecisionRecord d, String policy) {
         b.append("<p><b>Scores behind the choice</b>");
         if (!d.hasScores()) {
-            b.append("<br><font color='#888888'>").append(esc(policy))
-                    .append(" policy: no scores (its choice is not a ranking)</font></p>");
+            b.append("<br><font color='#888888'>").append(esc(policy)).append(policy.endsWith("table")
+                    ? " policy: a state its table has not seen, so the choice was at random</font></p>"
+                    : " policy: no scores (its choice is not a ranking)</font></p>");
             return;
         }
         b.append(" (&#9654; chosen)</p><table cellspacing=0 cellpadding=1>");
@@ -106,6 +107,16 @@ public final class InspectorText {
                     .append(String.format(Locale.ROOT, "%.4f", d.scores()[id - 1])).append("</td></tr>");
         }
         b.append("</table>");
+        // What the numbers are, and what the list leaves out.
+        int legal = Integer.bitCount(Action.legalMask(d.input(Inputs.I_HAVE_BALL)));
+        int listed = ranked(d).size();
+        b.append("<font color='#888888'>").append(policy.endsWith("table")
+                ? "averaged Q values of the actions his table has seen in this state (" + listed + " of "
+                        + legal + " legal); the highest is chosen"
+                : "network outputs (sigmoid, 0-1) of the " + legal + " actions legal "
+                        + (d.input(Inputs.I_HAVE_BALL) ? "with" : "without") + " the ball; the highest is chosen, the "
+                        + (Action.COUNT - legal) + " others cannot be")
+                .append("</font>");
     }
 
     private static void skills(StringBuilder b, PlayerSheet s) {

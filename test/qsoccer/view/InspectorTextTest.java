@@ -49,6 +49,8 @@ class InspectorTextTest {
         assertEquals(d.action(), ranked.get(0), "the chosen action has the top score");
         assertEquals(Integer.bitCount(legalMask(d)), ranked.size(), "every legal action, ranked");
         assertTrue(html.contains("<tr><td>&#9654;</td><td align=right>1.</td>"), "the choice is marked, first");
+        assertTrue(html.contains("network outputs (sigmoid, 0-1) of the " + ranked.size() + " actions legal "),
+                "says what the numbers are and how many are legal");
     }
 
     @Test
