@@ -110,13 +110,13 @@ public final class InspectorText {
         // What the numbers are, and what the list leaves out.
         int legal = Integer.bitCount(Action.legalMask(d.input(Inputs.I_HAVE_BALL)));
         int listed = ranked(d).size();
-        b.append("<font color='#888888'>").append(policy.endsWith("table")
+        b.append("<p><font color='#888888'>").append(policy.endsWith("table")
                 ? "averaged Q values of the actions his table has seen in this state (" + listed + " of "
                         + legal + " legal); the highest is chosen"
                 : "network outputs (sigmoid, 0-1) of the " + legal + " actions legal "
                         + (d.input(Inputs.I_HAVE_BALL) ? "with" : "without") + " the ball; the highest is chosen, the "
-                        + (Action.COUNT - legal) + " others cannot be")
-                .append("</font>");
+                        + (Action.COUNT - legal) + " others cannot be chosen here")
+                .append("</font></p>");
     }
 
     private static void skills(StringBuilder b, PlayerSheet s) {
