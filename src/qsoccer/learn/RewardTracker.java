@@ -115,6 +115,10 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
     public void onEvent(MatchEvent e) {
         switch (e.type()) {
             case PASS, SHOT -> {
+                // A first-time kick is a touch too (the referee's possession follows it): an
+                // interception played on at once, a clearance, is the ball won and lost, as a
+                // controlled touch is below.
+                ballTouched(e.player(), e.side());
                 Learner kicker = learnerOf(e.player());
                 if (kicker != null) {
                     kickPending[kicker.slot] = true;
@@ -122,29 +126,12 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
                 }
             }
             case CONTROL -> {
-                int prev = lastController;
-                lastController = e.player();
                 Learner taker = learnerOf(e.player());
-                if (taker != null && prev != e.player()) {
+                if (taker != null && lastController != e.player()) {
                     // The ball is his again: no earlier kick of his is waiting for an outcome.
                     kickPending[taker.slot] = false;
                 }
-                if (prev < 0 || prev == e.player()) {
-                    return;
-                }
-                Side prevSide = match.player(prev).side;
-                if (prevSide == e.side()) {
-                    return;
-                }
-                // The ball changed sides: the last holder lost it, the new one won it.
-                Learner lost = learnerOf(prev);
-                if (lost != null) {
-                    giveForKick(lost, true, RewardEvent.LOST_BALL);
-                }
-                Learner won = learnerOf(e.player());
-                if (won != null) {
-                    give(won, false, RewardEvent.WON_BALL);
-                }
+                ballTouched(e.player(), e.side());
             }
             case PASS_COMPLETED -> {
                 Learner passer = learnerOf(e.player());
@@ -177,6 +164,26 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
             }
             default -> {
             }
+        }
+    }
+
+    /**
+     * Player {@code toucher} of {@code side} played the ball (took it, or kicked it first time):
+     * if it was the other side's last, the last one to play it lost it and he won it.
+     */
+    private void ballTouched(int toucher, Side side) {
+        int prev = lastController;
+        lastController = toucher;
+        if (prev < 0 || prev == toucher || match.player(prev).side == side) {
+            return;
+        }
+        Learner lost = learnerOf(prev);
+        if (lost != null) {
+            giveForKick(lost, true, RewardEvent.LOST_BALL);
+        }
+        Learner won = learnerOf(toucher);
+        if (won != null) {
+            give(won, false, RewardEvent.WON_BALL);
         }
     }
 

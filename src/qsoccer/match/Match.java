@@ -543,6 +543,19 @@ public final class Match {
             return false;
         }
         Player p = players[i];
+        // A first-time kick is a touch, as a controlled touch is in takeControl: it completes a
+        // teammate's pass (a volley or a header played on) and settles a tackle that knocked the
+        // ball loose. (After a controlled touch both are settled already.)
+        if (pendingPasser >= 0) {
+            Player passer = players[pendingPasser];
+            if (passer.side == p.side && passer.index != i) {
+                emit(EventType.PASS_COMPLETED, p.side, passer.index, i, passer.action, true);
+            }
+        }
+        if (pendingTackler >= 0) {
+            Player t = players[pendingTackler];
+            emit(EventType.TACKLE, t.side, t.index, -1, pendingTackleAction, t.side == p.side);
+        }
         if (controller == i) {
             // The ball leaves from in front of the feet.
             carryBall(p);

@@ -1,0 +1,78 @@
+package qsoccer.learn;
+
+import static org.junit.jupiter.api.Assertions.assertEquals;
+
+import java.util.SplittableRandom;
+
+import org.junit.jupiter.api.Test;
+
+import qsoccer.action.Action;
+import qsoccer.match.EventType;
+import qsoccer.match.Match;
+import qsoccer.match.MatchEvent;
+import qsoccer.match.Player;
+import qsoccer.match.Side;
+import qsoccer.match.TeamSheet;
+import qsoccer.policy.Decision;
+import qsoccer.policy.Lineups;
+import qsoccer.policy.Policy;
+import qsoccer.sim.Simulation;
+
+/** The ball changing sides is lost and won whether it is taken under control or played first time. */
+class RewardTrackerTest {
+    private static final long INPUTS = 0b101L;
+
+    /** A home learner (slot) who has just decided, and the away side last on the ball. */
+    private static RewardTracker tracker(LearningTeam team, int slot, int action) {
+        TeamSheet home = TeamSheet.defaultHome();
+        TeamSheet away = TeamSheet.defaultAway();
+        Policy[] all = new Policy[Match.PLAYERS];
+        System.arraycopy(Lineups.side("rule", home), 0, all, 0, Match.TEAM_SIZE);
+        System.arraycopy(Lineups.side("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
+        Simulation sim = new Simulation(home, away, 10, 1, all);
+        RewardTracker t = new RewardTracker(team, Side.HOME, sim);
+        int away9 = Match.TEAM_SIZE + 8;
+        t.onEvent(new MatchEvent(1.0, EventType.CONTROL, Side.AWAY, away9, -1, 0, true));
+        Player p = sim.match().player(slot);
+        Decision d = new Decision(new SplittableRandom(1));
+        d.inputs = INPUTS;
+        d.time = 1.5;
+        t.onDecision(p, d, action, all[slot]);
+        return t;
+    }
+
+    @Test
+    void interceptingWithAFirstTimeKickWinsTheBall() {
+        LearningTeam team = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 1);
+        int slot = 3;
+        int action = Action.VOLLEY_SHOOT.id();
+        RewardTracker t = tracker(team, slot, action);
+        // He volleys the opponents' ball away: no CONTROL event, only his kick.
+        t.onEvent(new MatchEvent(1.6, EventType.PASS, Side.HOME, slot, -1, action, true));
+        Learner l = team.learner(slot);
+        assertEquals(1, l.table().visits(INPUTS, action), "the decision that won the ball is rewarded");
+        assertEquals(new DecomposedRewards().reward(l.role, false, RewardEvent.WON_BALL), l.table().q(INPUTS, action));
+        assertEquals(1, t.rewardsGiven());
+    }
+
+    @Test
+    void takingItUnderControlWinsItToo() {
+        LearningTeam team = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 1);
+        int slot = 3;
+        int action = Action.CHASE_BALL.id();
+        RewardTracker t = tracker(team, slot, action);
+        t.onEvent(new MatchEvent(1.6, EventType.CONTROL, Side.HOME, slot, -1, 0, true));
+        assertEquals(100.0, team.learner(slot).table().q(INPUTS, action));
+    }
+
+    @Test
+    void playingOnATeammatesBallWinsNothing() {
+        LearningTeam team = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 1);
+        int slot = 3;
+        int action = Action.VOLLEY_SHOOT.id();
+        RewardTracker t = tracker(team, slot, action);
+        t.onEvent(new MatchEvent(1.55, EventType.CONTROL, Side.HOME, 4, -1, 0, true));
+        t.onEvent(new MatchEvent(1.6, EventType.PASS, Side.HOME, slot, -1, action, true));
+        assertEquals(0, team.learner(slot).table().size(), "no reward yet: his kick waits for its outcome");
+    }
+}
