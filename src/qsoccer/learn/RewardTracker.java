@@ -20,6 +20,14 @@ import qsoccer.sim.TickListener;
  * events of the match (from its event stream and, for the ball carried into the box and the right
  * zone, from the positions each step), asks the reward scheme what they are worth, and has the
  * reward propagated back along the learner's chain of decisions.
+ *
+ * <p>The ball is won and lost when it is taken under control: "the agent can get the ball" (thesis
+ * Figure 5-1) is read as getting it, not touching it. A first-time kick of the opponents' ball (a
+ * volleyed clearance) wins nothing by itself; whoever then takes the ball wins it from the side
+ * that last had it. Counting first-time kicks as touches too was built and measured: the same
+ * decision was then often paid for winning and at once for losing the ball (a clearance straight
+ * back to the opponents), and the default experiment's {@code proposed} team did worse (see the
+ * README's Learning section).
  */
 public final class RewardTracker implements DecisionListener, MatchListener, TickListener {
     /** A learner is in his zone within this distance of his formation position ... */
@@ -115,10 +123,6 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
     public void onEvent(MatchEvent e) {
         switch (e.type()) {
             case PASS, SHOT -> {
-                // A first-time kick is a touch too (the referee's possession follows it): an
-                // interception played on at once, a clearance, is the ball won and lost, as a
-                // controlled touch is below.
-                ballTouched(e.player(), e.side());
                 Learner kicker = learnerOf(e.player());
                 if (kicker != null) {
                     kickPending[kicker.slot] = true;
@@ -126,12 +130,29 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
                 }
             }
             case CONTROL -> {
+                int prev = lastController;
+                lastController = e.player();
                 Learner taker = learnerOf(e.player());
-                if (taker != null && lastController != e.player()) {
+                if (taker != null && prev != e.player()) {
                     // The ball is his again: no earlier kick of his is waiting for an outcome.
                     kickPending[taker.slot] = false;
                 }
-                ballTouched(e.player(), e.side());
+                if (prev < 0 || prev == e.player()) {
+                    return;
+                }
+                Side prevSide = match.player(prev).side;
+                if (prevSide == e.side()) {
+                    return;
+                }
+                // The ball changed sides: the last holder lost it, the new one won it.
+                Learner lost = learnerOf(prev);
+                if (lost != null) {
+                    giveForKick(lost, true, RewardEvent.LOST_BALL);
+                }
+                Learner won = learnerOf(e.player());
+                if (won != null) {
+                    give(won, false, RewardEvent.WON_BALL);
+                }
             }
             case PASS_COMPLETED -> {
                 Learner passer = learnerOf(e.player());
@@ -164,26 +185,6 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
             }
             default -> {
             }
-        }
-    }
-
-    /**
-     * Player {@code toucher} of {@code side} played the ball (took it, or kicked it first time):
-     * if it was the other side's last, the last one to play it lost it and he won it.
-     */
-    private void ballTouched(int toucher, Side side) {
-        int prev = lastController;
-        lastController = toucher;
-        if (prev < 0 || prev == toucher || match.player(prev).side == side) {
-            return;
-        }
-        Learner lost = learnerOf(prev);
-        if (lost != null) {
-            giveForKick(lost, true, RewardEvent.LOST_BALL);
-        }
-        Learner won = learnerOf(toucher);
-        if (won != null) {
-            give(won, false, RewardEvent.WON_BALL);
         }
     }
 

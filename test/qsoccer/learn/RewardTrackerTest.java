@@ -18,7 +18,7 @@ import qsoccer.policy.Lineups;
 import qsoccer.policy.Policy;
 import qsoccer.sim.Simulation;
 
-/** The ball changing sides is lost and won whether it is taken under control or played first time. */
+/** The ball is won by taking it under control from the opponents; a first-time touch of theirs wins nothing yet. */
 class RewardTrackerTest {
     private static final long INPUTS = 0b101L;
 
@@ -42,21 +42,20 @@ class RewardTrackerTest {
     }
 
     @Test
-    void interceptingWithAFirstTimeKickWinsTheBall() {
+    void aFirstTimeKickOfTheOpponentsBallWinsNothingUntilSomeoneTakesIt() {
         LearningTeam team = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 1);
         int slot = 3;
         int action = Action.VOLLEY_SHOOT.id();
         RewardTracker t = tracker(team, slot, action);
-        // He volleys the opponents' ball away: no CONTROL event, only his kick.
+        // He volleys the opponents' ball away: a touch, but the ball is not his (see the class
+        // comment), so nothing is won yet.
         t.onEvent(new MatchEvent(1.6, EventType.PASS, Side.HOME, slot, -1, action, true));
-        Learner l = team.learner(slot);
-        assertEquals(1, l.table().visits(INPUTS, action), "the decision that won the ball is rewarded");
-        assertEquals(new DecomposedRewards().reward(l.role, false, RewardEvent.WON_BALL), l.table().q(INPUTS, action));
-        assertEquals(1, t.rewardsGiven());
+        assertEquals(0, team.learner(slot).table().size());
+        assertEquals(0, t.rewardsGiven());
     }
 
     @Test
-    void takingItUnderControlWinsItToo() {
+    void takingItUnderControlWinsIt() {
         LearningTeam team = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 1);
         int slot = 3;
         int action = Action.CHASE_BALL.id();
