@@ -64,21 +64,12 @@ class FirstTimeKickTest {
 
     @Test
     void aFirstTimeKickSettlesATackleThatKnockedTheBallLoose() {
-        int carrier = 9;
-        int tackler = 12;
+        int tackler = 12; // TackleTest's duel: carrier 9 with the ball, tackler 12 facing him
         int checked = 0;
         for (long seed = 1; seed <= 300 && checked < 3; seed++) {
             List<MatchEvent> events = new ArrayList<>();
-            Match m = match(seed, events);
-            Player c = m.player(carrier);
-            c.x = 0;
-            c.y = 0;
-            c.heading = 0;
-            Player t = m.player(tackler);
-            t.x = 1.2;
-            t.y = 0;
-            t.heading = Math.PI;
-            m.giveBall(carrier);
+            Match m = TackleTest.duel(seed);
+            m.addListener(events::add);
             // A slide knocks the ball loose; its outcome waits for the next touch.
             m.tackle(tackler, true, Action.SLIDING.id());
             if (m.controller() >= 0 || events.stream().anyMatch(e -> e.type() == EventType.TACKLE)) {

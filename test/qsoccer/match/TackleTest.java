@@ -14,7 +14,7 @@ class TackleTest {
     private static final int CARRIER = 9;
     private static final int TACKLER = 12;
 
-    private static Match duel(long seed) {
+    static Match duel(long seed) {
         Match m = new Match(TeamSheet.defaultHome(), TeamSheet.defaultAway(), 10, new SplittableRandom(seed));
         Player c = m.player(CARRIER);
         c.x = 0;
