@@ -27,7 +27,7 @@ import qsoccer.sim.TickListener;
  * that last had it. Counting first-time kicks as touches too was built and measured: the same
  * decision was then often paid for winning and at once for losing the ball (a clearance straight
  * back to the opponents), and the default experiment's {@code proposed} team did worse (see the
- * README's Learning section).
+ * README's "The thesis's claim in a run").
  */
 public final class RewardTracker implements DecisionListener, MatchListener, TickListener {
     /** A learner is in his zone within this distance of his formation position ... */
