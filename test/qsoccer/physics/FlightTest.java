@@ -141,4 +141,37 @@ class FlightTest {
         }
         assertTrue(b.y > 1 && b.y < 3, "bend over 25 m: " + b.y);
     }
+
+    @Test
+    void aFallingBallFollowsQuadraticDragToItsTerminalVelocity() {
+        // Falling from rest with a = -g + k v^2: v(t) = vt tanh(g t / vt), vt = sqrt(g / k).
+        double k = STD.drag();
+        double vt = Math.sqrt(G / k);
+        assertEquals(27.2, vt, 0.05, "a size-5 ball's terminal velocity with Cd 0.25");
+        BallPhysics ph = new BallPhysics(STD);
+        Ball b = new Ball();
+        b.set(0, 0, 2000, 0, 0, 0, 0);
+        double dt = 0.01;
+        for (int step = 1; step <= 3000; step++) {
+            ph.step(b, dt);
+            double t = step * dt;
+            if (step == 100 || step == 200 || step == 3000) {
+                double expected = vt * Math.tanh(G * t / vt);
+                assertEquals(-expected, b.vz, 2e-3 * expected, "fall speed after " + t + " s");
+            }
+        }
+    }
+
+    @Test
+    void spinDecaysExponentiallyInFlight() {
+        BallPhysics ph = new BallPhysics(STD);
+        Ball b = new Ball();
+        b.set(0, 0, 500, 0, 0, 0, 10);
+        double dt = 0.01;
+        for (int step = 0; step < 200; step++) {
+            ph.step(b, dt);
+        }
+        assertEquals(10 * Math.exp(-STD.spinDecay() * 2.0), b.spin, 0.005 * 10 * Math.exp(-STD.spinDecay() * 2.0),
+                "spin after 2 s in the air");
+    }
 }
