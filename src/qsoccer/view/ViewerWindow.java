@@ -118,8 +118,12 @@ public final class ViewerWindow {
             ui.getDivider().addMouseListener(new MouseAdapter() {
                 @Override
                 public void mouseReleased(MouseEvent e) {
-                    SwingUtilities.invokeLater(() -> inspectorWidth = Math.max(0,
-                            split.getWidth() - split.getDividerSize() - split.getDividerLocation()));
+                    SwingUtilities.invokeLater(() -> {
+                        inspectorWidth = Math.max(0,
+                                split.getWidth() - split.getDividerSize() - split.getDividerLocation());
+                        // A drag past 40 % of the window snaps back to it, as a resize would.
+                        fitDivider(split);
+                    });
                 }
             });
         }
