@@ -5,6 +5,7 @@ import java.util.Arrays;
 import java.util.List;
 
 import qsoccer.io.BadInputException;
+import qsoccer.io.Messages;
 
 /** Entry point of {@code java -jar qsoccer.jar <command> [options]}. */
 public final class Main {
@@ -45,7 +46,7 @@ public final class Main {
             }
         }
         if (cmd == null) {
-            err.println(oneLine("qsoccer: unknown command \"" + args[0] + "\" (see qsoccer --help)"));
+            err.println(Messages.oneLine("qsoccer: unknown command \"" + args[0] + "\" (see qsoccer --help)"));
             return 2;
         }
         String[] rest = Arrays.copyOfRange(args, 1, args.length);
@@ -58,7 +59,7 @@ public final class Main {
         try {
             return cmd.run(rest, out, err);
         } catch (BadInputException e) {
-            err.println(oneLine("qsoccer " + cmd.name() + ": " + e.getMessage()));
+            err.println(Messages.oneLine("qsoccer " + cmd.name() + ": " + e.getMessage()));
             return 2;
         } catch (OutOfMemoryError e) {
             err.println("qsoccer " + cmd.name() + ": out of memory (try a larger -Xmx)");
@@ -66,38 +67,9 @@ public final class Main {
         } catch (RuntimeException | Error e) {
             // A bug or a broken environment (AWT's errors are Errors), not the user's input:
             // still one line, with enough to report it.
-            err.println(oneLine("qsoccer " + cmd.name() + ": internal error: " + e));
+            err.println(Messages.oneLine("qsoccer " + cmd.name() + ": internal error: " + e));
             return 1;
         }
-    }
-
-    /**
-     * The message with every control or format character written as an escape ({@code \n},
-     * {@code \t}, or a backslash, {@code u} and four hex digits), so that a value quoted from the
-     * command line or a damaged file (a newline, raw bytes) cannot spread the one line of an
-     * error over several or garble the terminal. A backslash itself stays as it is, since paths
-     * may hold one; so {@code \n} in a message can also be a backslash and an n.
-     */
-    static String oneLine(String message) {
-        StringBuilder sb = new StringBuilder(message.length());
-        for (int i = 0; i < message.length(); i++) {
-            char c = message.charAt(i);
-            if (c == '\n') {
-                sb.append("\\n");
-            } else if (c == '\r') {
-                sb.append("\\r");
-            } else if (c == '\t') {
-                sb.append("\\t");
-            } else if (Character.isISOControl(c) || Character.getType(c) == Character.FORMAT
-                    || c == '\u2028' || c == '\u2029') {
-                // Format characters too (a right-to-left override, a zero-width space): they can
-                // reorder or hide the text around them on a terminal.
-                sb.append(String.format("\\u%04x", (int) c));
-            } else {
-                sb.append(c);
-            }
-        }
-        return sb.toString();
     }
 
     /**
@@ -109,7 +81,7 @@ public final class Main {
     static void oneLineForWindowErrors(String command, PrintStream err) {
         Thread.setDefaultUncaughtExceptionHandler((t, e) -> {
             StackTraceElement[] at = e.getStackTrace();
-            err.println(oneLine("qsoccer " + command + ": internal error on " + t.getName() + ": " + e
+            err.println(Messages.oneLine("qsoccer " + command + ": internal error on " + t.getName() + ": " + e
                     + (at.length > 0 ? " at " + at[0] : "")));
         });
     }

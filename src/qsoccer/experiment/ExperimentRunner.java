@@ -262,7 +262,8 @@ public final class ExperimentRunner {
             TeamSheet away = TeamSheet.defaultAway();
             Path state = stateDir(name, seed);
             ModelFolder.recover(state);
-            if (finished(state)) {
+            int firstMissing = firstMissingBlock();
+            if (finished(state, firstMissing)) {
                 // Nothing left to do: not even loading the model, the slow part of a rerun that
                 // only redraws the charts.
                 advance((long) config.blocks() * (2L * config.trainPerBlock() + config.evalMatches()), name);
@@ -282,10 +283,6 @@ public final class ExperimentRunner {
                         + " seed " + (seed + 1) + "; delete the folder to start again");
             }
             int t = config.trainPerBlock();
-            int firstMissing = 1;
-            while (firstMissing <= config.blocks() && hasRow(name, seed + 1, firstMissing)) {
-                firstMissing++;
-            }
             // A model trained past a block whose row is missing (results.csv lost or cut short)
             // cannot give that row: start again from nothing, and the same seeds rebuild the same
             // team, block by block.
@@ -337,16 +334,23 @@ public final class ExperimentRunner {
          * there. The model is judged by its manifest alone (its variant, seed and matches), which
          * is cheap; a model saved half way through a rebuild is not final.
          */
-        boolean finished(Path state) {
-            for (int block = 1; block <= config.blocks(); block++) {
-                if (!hasRow(name, seed + 1, block)) {
-                    return false;
-                }
+        boolean finished(Path state, int firstMissing) {
+            if (firstMissing <= config.blocks()) {
+                return false;
             }
             ModelFolder.Header h = ModelFolder.header(state);
             return h != null && h.variant().equals(name) && h.seed() == runSeed()
                     && h.matchesTrained() == config.trainingMatches()
                     && (seed != 0 || keeper == null || Files.exists(replayFile()));
+        }
+
+        /** The first block without its row (blocks + 1 when every block has one). */
+        int firstMissingBlock() {
+            int b = 1;
+            while (b <= config.blocks() && hasRow(name, seed + 1, b)) {
+                b++;
+            }
+            return b;
         }
 
         Path replayFile() {

@@ -16,6 +16,7 @@ import java.util.Map;
 import java.util.regex.Pattern;
 
 import qsoccer.io.BadInputException;
+import qsoccer.io.Messages;
 
 /**
  * Parses a team sheet CSV ({@code number,name,role,} then the 23 skills in Table 4-2 order), refusing
@@ -61,7 +62,7 @@ public final class TeamSheetReader {
         } catch (CharacterCodingException e) {
             throw new BadInputException(source + ": not UTF-8 text");
         } catch (IOException e) {
-            throw new BadInputException(source + ": cannot read: " + oneLine(String.valueOf(e.getMessage())));
+            throw new BadInputException(source + ": cannot read: " + Messages.oneLine(String.valueOf(e.getMessage())));
         }
     }
 
@@ -73,7 +74,7 @@ public final class TeamSheetReader {
         try {
             return new TeamSheetReader(source).parse(new BufferedReader(in), teamName);
         } catch (IOException e) {
-            throw new BadInputException(source + ": cannot read: " + oneLine(String.valueOf(e.getMessage())));
+            throw new BadInputException(source + ": cannot read: " + Messages.oneLine(String.valueOf(e.getMessage())));
         }
     }
 
@@ -217,15 +218,8 @@ public final class TeamSheetReader {
     }
 
     private static String quoted(String field) {
-        String s = oneLine(field);
+        String s = Messages.oneLine(field);
         return "\"" + (s.length() > MAX_SHOWN ? s.substring(0, MAX_SHOWN) + "..." : s) + "\"";
-    }
-
-    /** Control characters would break the one-line promise (or a terminal), so they become '?'. */
-    private static String oneLine(String s) {
-        StringBuilder b = new StringBuilder(s.length());
-        s.codePoints().forEach(c -> b.appendCodePoint(Character.isISOControl(c) ? '?' : c));
-        return b.toString();
     }
 
     private static String englishList(List<Integer> items) {

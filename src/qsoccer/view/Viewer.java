@@ -12,6 +12,7 @@ import java.util.concurrent.atomic.AtomicReference;
 import javax.swing.SwingUtilities;
 
 import qsoccer.io.BadInputException;
+import qsoccer.io.Messages;
 import qsoccer.replay.FrameSource;
 import qsoccer.replay.Replay;
 import qsoccer.replay.ReplayReader;
@@ -34,7 +35,7 @@ public final class Viewer {
         try {
             return new Loaded(ReplayReader.read(file), null);
         } catch (BadInputException e) {
-            return new Loaded(null, e.getMessage());
+            return new Loaded(null, Messages.oneLine(e.getMessage()));
         }
     }
 

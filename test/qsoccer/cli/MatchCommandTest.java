@@ -41,8 +41,8 @@ class MatchCommandTest {
         assertEquals(2, r.code);
         assertEquals(1, r.err.lines().count(), r.err);
         assertTrue(r.err.contains("\"1\\n2\""), r.err);
-        assertEquals("a\\u202eb\\u200bc", Main.oneLine("a\u202eb\u200bc"), "format characters are escaped too");
-        assertEquals("qsoccer: unknown command \"ma\\u0007tch\" (see qsoccer --help)", Main.oneLine(
+        assertEquals("a\\u202eb\\u200bc", qsoccer.io.Messages.oneLine("a\u202eb\u200bc"), "format characters are escaped too");
+        assertEquals("qsoccer: unknown command \"ma\\u0007tch\" (see qsoccer --help)", qsoccer.io.Messages.oneLine(
                 "qsoccer: unknown command \"ma\u0007tch\" (see qsoccer --help)"));
     }
 

@@ -1,0 +1,35 @@
+package qsoccer.io;
+
+/** Error messages as a user sees them: one line, whatever the values quoted in them hold. */
+public final class Messages {
+    private Messages() {}
+
+    /**
+     * The message with every control or format character written as an escape ({@code \n},
+     * {@code \t}, or a backslash, {@code u} and four hex digits), so that a value quoted from the
+     * command line or a damaged file (a newline, raw bytes) cannot spread the one line of an
+     * error over several or garble the terminal. A backslash itself stays as it is, since paths
+     * may hold one; so {@code \n} in a message can also be a backslash and an n.
+     */
+    public static String oneLine(String message) {
+        StringBuilder sb = new StringBuilder(message.length());
+        for (int i = 0; i < message.length(); i++) {
+            char c = message.charAt(i);
+            if (c == '\n') {
+                sb.append("\\n");
+            } else if (c == '\r') {
+                sb.append("\\r");
+            } else if (c == '\t') {
+                sb.append("\\t");
+            } else if (Character.isISOControl(c) || Character.getType(c) == Character.FORMAT
+                    || c == '\u2028' || c == '\u2029') {
+                // Format characters too (a right-to-left override, a zero-width space): they can
+                // reorder or hide the text around them on a terminal.
+                sb.append(String.format("\\u%04x", (int) c));
+            } else {
+                sb.append(c);
+            }
+        }
+        return sb.toString();
+    }
+}
