@@ -6,6 +6,9 @@ import qsoccer.physics.Pitch;
 
 /** How players move in one step of the world: running, turning and body contact. */
 final class Motion {
+    private static final double MIN_D = 2 * Player.BODY_RADIUS;
+    private static final double MIN_D2 = MIN_D * MIN_D;
+
     private Motion() {}
 
     /**
@@ -16,6 +19,8 @@ final class Motion {
      */
     static void move(Player p, double now, boolean withBall) {
         double dt = Match.DT;
+        p.stepStartX = p.x;
+        p.stepStartY = p.y;
         if (now < p.downUntil) {
             // On the ground after a slide: friction stops him quickly.
             double s = p.speed();
@@ -121,48 +126,109 @@ final class Motion {
         return Math.atan2(across, along);
     }
 
-    /** Pushes overlapping bodies apart, the stronger player yielding less. */
+    /**
+     * Pushes overlapping bodies apart, the stronger player yielding less. Most contacts are pushed
+     * apart along the line between the centres at the end of the step. That line is the wrong one
+     * when two players close so fast (above two radii per step) that their centres pass each other
+     * within the step: pushing along it would complete the crossing. Such a pair is pushed back
+     * along the line between the centres at the moment of first contact instead, so bodies never
+     * pass through each other whatever their speed. One pass over the pairs: a push can leave a
+     * small overlap with a third body until the next step (a second pass cost 5 to 10 % of a
+     * random match's time for overlaps of a few centimetres).
+     */
     static void separate(Player[] players) {
-        final double minD = 2 * Player.BODY_RADIUS;
-        final double minD2 = minD * minD;
         for (int i = 0; i < players.length; i++) {
             Player a = players[i];
             for (int j = i + 1; j < players.length; j++) {
                 Player b = players[j];
                 double dx = b.x - a.x;
                 double dy = b.y - a.y;
-                double d2 = dx * dx + dy * dy;
-                if (d2 >= minD2) {
+                // Untouched unless they overlap now or d0 . d1 < (2 radii)^2 for the pair's offsets
+                // d0 at the start and d1 at the end of the step: if the straight path from d0 to
+                // d1 enters the circle of two radii with both ends outside it, its closest point
+                // lies between them, at h < 2 radii from the centre, a before it and b past it,
+                // and d0 . d1 = h^2 - a b. This one product dismisses most pairs.
+                if (dx * dx + dy * dy >= MIN_D2
+                        && (b.stepStartX - a.stepStartX) * dx + (b.stepStartY - a.stepStartY) * dy >= MIN_D2) {
                     continue;
                 }
-                double d = Math.sqrt(d2);
-                double nx;
-                double ny;
-                if (d < 1e-9) {
-                    // Exactly on top of each other: separate along the line between indices.
-                    nx = 1;
-                    ny = 0;
-                } else {
-                    nx = dx / d;
-                    ny = dy / d;
-                }
-                double overlap = minD - d;
-                double sa = 1.0 + a.skills.fraction(Skill.STRENGTH);
-                double sb = 1.0 + b.skills.fraction(Skill.STRENGTH);
-                double wa = sb / (sa + sb);
-                a.x -= nx * overlap * wa;
-                a.y -= ny * overlap * wa;
-                b.x += nx * overlap * (1 - wa);
-                b.y += ny * overlap * (1 - wa);
-                // Remove the closing part of their relative velocity.
-                double rv = (b.vx - a.vx) * nx + (b.vy - a.vy) * ny;
-                if (rv < 0) {
-                    a.vx += nx * rv * wa;
-                    a.vy += ny * rv * wa;
-                    b.vx -= nx * rv * (1 - wa);
-                    b.vy -= ny * rv * (1 - wa);
+                resolvePair(a, b, dx, dy);
+            }
+        }
+    }
+
+    /**
+     * Pushes a and b apart if they touch or crossed within this step, and takes out their closing
+     * speed. (dx, dy) is b's position less a's.
+     */
+    private static void resolvePair(Player a, Player b, double dx, double dy) {
+        double d2 = dx * dx + dy * dy;
+        // The contact normal if they touched within the step, else NaN.
+        double cnx = Double.NaN;
+        double cny = 0;
+        double d0x = b.stepStartX - a.stepStartX;
+        double d0y = b.stepStartY - a.stepStartY;
+        double d02 = d0x * d0x + d0y * d0y;
+        if (d02 < MIN_D2) {
+            // Touching already when the step began: that line is the contact normal.
+            if (d02 > 1e-18) {
+                double d0 = Math.sqrt(d02);
+                cnx = d0x / d0;
+                cny = d0y / d0;
+            }
+        } else {
+            double ex = dx - d0x;
+            double ey = dy - d0y;
+            double de = d0x * ex + d0y * ey;
+            if (de < 0) {
+                // Closing: the first contact is where |d0 + e t| = 2 radii, t in [0, 1].
+                double ee = ex * ex + ey * ey;
+                double disc = de * de - ee * (d02 - MIN_D2);
+                if (disc >= 0) {
+                    double t = (-de - Math.sqrt(disc)) / ee;
+                    if (t <= 1) {
+                        cnx = (d0x + ex * t) / MIN_D;
+                        cny = (d0y + ey * t) / MIN_D;
+                    }
                 }
             }
+        }
+        double nx;
+        double ny;
+        double overlap;
+        if (cnx == cnx && dx * cnx + dy * cny < 0) {
+            // The centres crossed the contact's tangent: push back to the side they met on.
+            nx = cnx;
+            ny = cny;
+            overlap = MIN_D - (dx * nx + dy * ny);
+        } else if (d2 >= MIN_D2) {
+            return;
+        } else {
+            double d = Math.sqrt(d2);
+            if (d < 1e-9) {
+                // Exactly on top of each other: separate along the line between indices.
+                nx = 1;
+                ny = 0;
+            } else {
+                nx = dx / d;
+                ny = dy / d;
+            }
+            overlap = MIN_D - d;
+        }
+        double sa = 1.0 + a.skills.fraction(Skill.STRENGTH);
+        double sb = 1.0 + b.skills.fraction(Skill.STRENGTH);
+        double wa = sb / (sa + sb);
+        a.x -= nx * overlap * wa;
+        a.y -= ny * overlap * wa;
+        b.x += nx * overlap * (1 - wa);
+        b.y += ny * overlap * (1 - wa);
+        // Remove the closing part of their relative velocity.
+        double rv = (b.vx - a.vx) * nx + (b.vy - a.vy) * ny;
+        if (rv < 0) {
+            a.vx += nx * rv * wa;
+            a.vy += ny * rv * wa;
+            b.vx -= nx * rv * (1 - wa);
+            b.vy -= ny * rv * (1 - wa);
         }
     }
 }

@@ -39,6 +39,9 @@ public final class Player {
     public double vy;
     /** Facing, radians counter-clockwise from +x. */
     public double heading;
+    // Where the body stood when this step began: body contact follows the path, not just its end.
+    double stepStartX;
+    double stepStartY;
 
     // Movement command, written by behaviours.
     public double targetX;

@@ -143,6 +143,35 @@ class FlightTest {
     }
 
     @Test
+    void theMagnusForceAloneTurnsTheBallOnACircleAtConstantSpeed() {
+        // No gravity, drag or spin decay: a = k w (-vy, vx) turns the velocity at k w rad/s and
+        // leaves the speed alone, so the ball runs on a circle of radius v / (k w).
+        BallParameters p = new BallParameters(STD.radius(), STD.mass(), 0, 0, STD.rollingFriction(),
+                STD.groundRestitution(), STD.groundTangentialRetention(), STD.bounceFriction(),
+                STD.settleSpeed(), STD.wallRestitution(), STD.postRestitution(), STD.netRestitution(),
+                STD.netTangentialRetention(), STD.magnus(), 0, STD.groundSpinDecay());
+        Flight f = new Flight(p);
+        double v = 25;
+        double w = 8;
+        double rate = STD.magnus() * w;
+        assertEquals(0.16, rate, 1e-12, "k = 0.02 per rad: 0.16 rad/s of turn at 8 rad/s of spin");
+        double[] a = {0, 0, 5, v, 0, 0, w};
+        double[] b = new double[Flight.SIZE];
+        double dt = 0.01;
+        for (int i = 0; i < 100; i++) {
+            f.rk4(a, dt, b);
+            Flight.copy(b, a);
+        }
+        double t = 1.0;
+        double radius = v / rate;
+        assertEquals(v, Math.hypot(a[Flight.VX], a[Flight.VY]), 1e-9, "speed kept");
+        assertEquals(rate * t, Math.atan2(a[Flight.VY], a[Flight.VX]), 1e-9, "turned by k w t");
+        assertEquals(radius * Math.sin(rate * t), a[Flight.X], 1e-6, "on the circle: x");
+        assertEquals(radius * (1 - Math.cos(rate * t)), a[Flight.Y], 1e-6, "on the circle: y (2.0 m of bend)");
+        assertEquals(5, a[Flight.Z], 0, "the curl is horizontal");
+    }
+
+    @Test
     void aFallingBallFollowsQuadraticDragToItsTerminalVelocity() {
         // Falling from rest with a = -g + k v^2: v(t) = vt tanh(g t / vt), vt = sqrt(g / k).
         double k = STD.drag();
