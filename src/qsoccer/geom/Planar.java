@@ -34,6 +34,26 @@ public final class Planar {
         return dist2(px, py, ax + t * (bx - ax), ay + t * (by - ay));
     }
 
+    /**
+     * The first time t in [0, 1] at which the moving offset d0 + t e comes within {@code radius} of
+     * the origin, starting outside it (|d0| >= radius); NaN if it does not within the step. This is
+     * where two round bodies first touch when d0 is one's offset from the other at the start of a
+     * step and e how that offset changes over the step.
+     */
+    public static double firstContact(double d0x, double d0y, double ex, double ey, double radius) {
+        double de = d0x * ex + d0y * ey;
+        if (de >= 0) {
+            return Double.NaN;
+        }
+        double ee = ex * ex + ey * ey;
+        double disc = de * de - ee * (d0x * d0x + d0y * d0y - radius * radius);
+        if (disc < 0) {
+            return Double.NaN;
+        }
+        double t = (-de - Math.sqrt(disc)) / ee;
+        return t <= 1 ? Num.max(0, t) : Double.NaN;
+    }
+
     /** Whether p lies inside (or on) the triangle a-b-c, whatever its orientation. */
     public static boolean inTriangle(double px, double py, double ax, double ay,
                                      double bx, double by, double cx, double cy) {

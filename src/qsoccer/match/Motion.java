@@ -2,6 +2,7 @@ package qsoccer.match;
 
 import qsoccer.geom.Angles;
 import qsoccer.geom.Num;
+import qsoccer.geom.Planar;
 import qsoccer.physics.Pitch;
 
 /** How players move in one step of the world: running, turning and body contact. */
@@ -131,9 +132,11 @@ final class Motion {
      * apart along the line between the centres at the end of the step. That line is the wrong one
      * when two players close so fast (above two radii per step) that their centres pass each other
      * within the step: pushing along it would complete the crossing. Such a pair is pushed back
-     * along the line between the centres at the moment of first contact instead, so bodies never
-     * pass through each other whatever their speed. One pass over the pairs: a push can leave a
-     * small overlap with a third body until the next step (a second pass cost 5 to 10 % of a
+     * along the line between the centres at the moment of first contact instead, so their centres
+     * never pass each other through the bodies whatever their speed. (Two who only brush past,
+     * their centres not crossing the contact's tangent, and end apart are left alone: they may
+     * overlap by a few centimetres in the middle of the step.) One pass over the pairs: a push can leave a
+     * small overlap with a third body until the next step (a second pass cost about 8 % of a
      * random match's time for overlaps of a few centimetres).
      */
     static void separate(Player[] players) {
@@ -146,8 +149,9 @@ final class Motion {
                 // Untouched unless they overlap now or d0 . d1 < (2 radii)^2 for the pair's offsets
                 // d0 at the start and d1 at the end of the step: if the straight path from d0 to
                 // d1 enters the circle of two radii with both ends outside it, its closest point
-                // lies between them, at h < 2 radii from the centre, a before it and b past it,
-                // and d0 . d1 = h^2 - a b. This one product dismisses most pairs.
+                // lies between them, at h < 2 radii from the centre, with d0 a distance u before
+                // it and d1 a distance w past it, so d0 . d1 = h^2 - u w. This one product
+                // dismisses most pairs.
                 if (dx * dx + dy * dy >= MIN_D2
                         && (b.stepStartX - a.stepStartX) * dx + (b.stepStartY - a.stepStartY) * dy >= MIN_D2) {
                     continue;
@@ -177,20 +181,10 @@ final class Motion {
                 cny = d0y / d0;
             }
         } else {
-            double ex = dx - d0x;
-            double ey = dy - d0y;
-            double de = d0x * ex + d0y * ey;
-            if (de < 0) {
-                // Closing: the first contact is where |d0 + e t| = 2 radii, t in [0, 1].
-                double ee = ex * ex + ey * ey;
-                double disc = de * de - ee * (d02 - MIN_D2);
-                if (disc >= 0) {
-                    double t = (-de - Math.sqrt(disc)) / ee;
-                    if (t <= 1) {
-                        cnx = (d0x + ex * t) / MIN_D;
-                        cny = (d0y + ey * t) / MIN_D;
-                    }
-                }
+            double t = Planar.firstContact(d0x, d0y, dx - d0x, dy - d0y, MIN_D);
+            if (t == t) {
+                cnx = (d0x + (dx - d0x) * t) / MIN_D;
+                cny = (d0y + (dy - d0y) * t) / MIN_D;
             }
         }
         double nx;

@@ -15,13 +15,14 @@ import qsoccer.match.MatchEvent;
 import qsoccer.replay.FrameSource;
 
 /**
- * The timeline: the whole match's length, the part recorded so far, half time, a mark in the
- * scorer's colour at every goal, and the current time; click or drag to seek. It paints through
+ * The timeline: the whole match's length with its minutes, the part recorded so far, half time,
+ * a mark in the scorer's colour at every goal, and the current time; click or drag to seek. It paints through
  * {@link #paint(Graphics2D, Playback, int, int)}, which draws into any {@code Graphics2D}.
  */
 final class TimelineBar extends JComponent {
     private static final long serialVersionUID = 1L;
     private static final int PAD = 12;
+    private static final int[] TICK_STEPS = {1, 2, 5, 10, 15, 30, 45};
 
     private final transient Playback playback;
 
@@ -81,6 +82,31 @@ final class TimelineBar extends JComponent {
         }
     }
 
+    /** Minutes between ticks: the first round step that leaves room for its label (40 px). */
+    static int tickMinutes(double lengthSeconds, int w) {
+        double pxPerMinute = (w - 2 * PAD) / Math.max(1e-9, lengthSeconds / 60.0);
+        for (int step : TICK_STEPS) {
+            if (step * pxPerMinute >= 40) {
+                return step;
+            }
+        }
+        return TICK_STEPS[TICK_STEPS.length - 1];
+    }
+
+    /** A tick and its minute below the bar at every round minute, so a click can be aimed. */
+    private static void paintMinutes(Graphics2D g, FrameSource src, int w, int h, int mid) {
+        double length = src.info().length();
+        int step = tickMinutes(length, w);
+        g.setFont(g.getFont().deriveFont(9f));
+        java.awt.FontMetrics fm = g.getFontMetrics();
+        for (int m = step; m * 60.0 < length - 1e-9; m += step) {
+            int tx = (int) Math.round(x(m * 60.0, src, w));
+            g.drawLine(tx, mid + 4, tx, mid + 6);
+            String label = Integer.toString(m);
+            g.drawString(label, tx - fm.stringWidth(label) / 2, h - 1);
+        }
+    }
+
     private static void paintOn(Graphics2D g, Playback playback, int w, int h) {
         g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
         FrameSource src = playback.source();
@@ -95,6 +121,7 @@ final class TimelineBar extends JComponent {
         g.setColor(Palette.DIM_TEXT);
         int half = (int) x(src.info().halfLength(), src, w);
         g.drawLine(half, mid - 8, half, mid + 8);
+        paintMinutes(g, src, w, h, mid);
         for (MatchEvent e : playback.goals()) {
             int gx = (int) Math.round(x(e.time(), src, w));
             g.setColor(Palette.team(e.side()));

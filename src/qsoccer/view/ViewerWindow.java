@@ -114,18 +114,19 @@ public final class ViewerWindow {
             }
         });
         if (split.getUI() instanceof BasicSplitPaneUI ui) {
-            // Only the user's own drags (and the one-touch arrows) set the width to keep.
+            // Only the user's own drags and the one-touch arrows set the width to keep: a
+            // collapsed inspector stays collapsed when the window is resized.
             ui.getDivider().addMouseListener(new MouseAdapter() {
                 @Override
                 public void mouseReleased(MouseEvent e) {
-                    SwingUtilities.invokeLater(() -> {
-                        inspectorWidth = Math.max(0,
-                                split.getWidth() - split.getDividerSize() - split.getDividerLocation());
-                        // A drag past 40 % of the window snaps back to it, as a resize would.
-                        fitDivider(split);
-                    });
+                    SwingUtilities.invokeLater(() -> keepInspectorWidth(split));
                 }
             });
+            for (java.awt.Component c : ui.getDivider().getComponents()) {
+                if (c instanceof javax.swing.AbstractButton arrow) {
+                    arrow.addActionListener(e -> SwingUtilities.invokeLater(() -> keepInspectorWidth(split)));
+                }
+            }
         }
 
         JPanel south = new JPanel(new BorderLayout());
@@ -179,6 +180,12 @@ public final class ViewerWindow {
     /** The component that draws the pitch. */
     public JComponent pitch() {
         return pitch;
+    }
+
+    /** Keeps the inspector width the user just set; a drag past 40 % of the window snaps back to it. */
+    private void keepInspectorWidth(JSplitPane split) {
+        inspectorWidth = Math.max(0, split.getWidth() - split.getDividerSize() - split.getDividerLocation());
+        fitDivider(split);
     }
 
     private void fitDivider(JSplitPane split) {

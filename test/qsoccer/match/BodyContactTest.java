@@ -17,19 +17,18 @@ class BodyContactTest {
 
     /** Places a and b where a step began and where it ended, at the velocities of that step. */
     private void step(double ax0, double ay0, double ax1, double ay1, double bx0, double by0, double bx1, double by1) {
-        a.stepStartX = ax0;
-        a.stepStartY = ay0;
-        a.x = ax1;
-        a.y = ay1;
-        a.vx = (ax1 - ax0) / Match.DT;
-        a.vy = (ay1 - ay0) / Match.DT;
-        b.stepStartX = bx0;
-        b.stepStartY = by0;
-        b.x = bx1;
-        b.y = by1;
-        b.vx = (bx1 - bx0) / Match.DT;
-        b.vy = (by1 - by0) / Match.DT;
+        place(a, ax0, ay0, ax1, ay1);
+        place(b, bx0, by0, bx1, by1);
         Motion.separate(new Player[] {a, b});
+    }
+
+    private static void place(Player p, double x0, double y0, double x1, double y1) {
+        p.stepStartX = x0;
+        p.stepStartY = y0;
+        p.x = x1;
+        p.y = y1;
+        p.vx = (x1 - x0) / Match.DT;
+        p.vy = (y1 - y0) / Match.DT;
     }
 
     @Test

@@ -16,11 +16,16 @@ import qsoccer.replay.Replay;
 class TimelineBarTest {
     @Test
     void marksTheTimeAndTheGoalsWhereTheyBelong() {
-        Replay replay = Matches.recorded(1, 5);
-        Playback p = new Playback(replay);
+        // The first of a few short matches that has a goal to mark.
+        Replay replay = null;
+        Playback p = null;
+        for (long seed = 1; seed <= 10 && (p == null || p.goals().isEmpty()); seed++) {
+            replay = Matches.recorded(seed, 5);
+            p = new Playback(replay);
+        }
         p.togglePlay();
         List<MatchEvent> goals = p.goals();
-        assertFalse(goals.isEmpty(), "the match has a goal to mark");
+        assertFalse(goals.isEmpty(), "one of the matches has a goal to mark");
         MatchEvent goal = goals.get(0);
         double now = goal.time() < 150 ? 250 : 50;
         p.seek(now);
@@ -35,5 +40,21 @@ class TimelineBarTest {
         int gx = (int) Math.round(TimelineBar.x(goal.time(), replay, w));
         assertEquals(Palette.team(goal.side()).getRGB(), img.getRGB(gx, h / 2 - 10), "goal mark at " + goal.time());
         assertEquals(Palette.SCOREBOARD.getRGB(), img.getRGB(2, 2), "the background");
+        // A 5-minute match on 600 px: a tick every minute (115 px apart), at 1, 2, 3 and 4.
+        assertEquals(1, TimelineBar.tickMinutes(300, w));
+        for (int m = 1; m <= 4; m++) {
+            int tx = (int) Math.round(TimelineBar.x(m * 60.0, replay, w));
+            if (Math.abs(tx - cx) > 8) {
+                assertEquals(Palette.DIM_TEXT.getRGB(), img.getRGB(tx, h / 2 + 5), "tick at minute " + m);
+            }
+        }
+    }
+
+    @Test
+    void ticksFallOnRoundMinutesWithRoomForTheirLabels() {
+        assertEquals(5, TimelineBar.tickMinutes(90 * 60, 1000), "90 minutes on 1000 px: every 5");
+        assertEquals(10, TimelineBar.tickMinutes(90 * 60, 400), "on 400 px: every 10");
+        assertEquals(2, TimelineBar.tickMinutes(10 * 60, 300), "10 minutes on 300 px: every 2");
+        assertEquals(45, TimelineBar.tickMinutes(90 * 60, 30), "never closer than the largest step allows");
     }
 }
