@@ -135,9 +135,9 @@ final class Motion {
      * along the line between the centres at the moment of first contact instead, so their centres
      * never pass each other through the bodies whatever their speed. (Two who only brush past,
      * their centres not crossing the contact's tangent, and end apart are left alone: they may
-     * overlap by a few centimetres in the middle of the step.) One pass over the pairs: a push can leave a
-     * small overlap with a third body until the next step (a second pass cost about 8 % of a
-     * random match's time for overlaps of a few centimetres).
+     * overlap by a few centimetres in the middle of the step.) One pass over the pairs: a push
+     * can leave a small overlap with a third body until the next step (a second pass cost about
+     * 8 % of a random match's time for overlaps of a few centimetres).
      */
     static void separate(Player[] players) {
         for (int i = 0; i < players.length; i++) {
