@@ -240,17 +240,16 @@ public final class Match {
             prevBallY = ball.y;
             prevBallZ = ball.z;
             int flags = physics.step(ball, DT);
-            if ((flags & BallPhysics.GOAL_PLUS_X) != 0) {
-                goal(Side.HOME);
+            boolean scored = (flags & (BallPhysics.GOAL_PLUS_X | BallPhysics.GOAL_MINUS_X)) != 0;
+            // A touch on the way comes before a goal in the same step: only strictly before the
+            // whole ball is over the line, and the ball goes back to where he met it.
+            if (resolvePickUp(now, scored ? goalLineT() : 1.0, scored) || !scored) {
+                // Taken, caught, parried or fumbled (a goal this step is void), or no goal at all.
+            } else {
+                goal((flags & BallPhysics.GOAL_PLUS_X) != 0 ? Side.HOME : Side.AWAY);
                 advanceClock();
                 return;
             }
-            if ((flags & BallPhysics.GOAL_MINUS_X) != 0) {
-                goal(Side.AWAY);
-                advanceClock();
-                return;
-            }
-            resolvePickUp(now);
         }
         if (lastControl != null) {
             possessionTime[lastControl.ordinal()] += DT;
@@ -286,8 +285,16 @@ public final class Match {
         ball.y = Num.max(-ly, Num.min(ly, ball.y));
     }
 
-    /** The player who can take a loose ball this step, if any, and whether his touch holds. */
-    private void resolvePickUp(double now) {
+    /**
+     * The player who can take a loose ball this step, if any, and whether his touch holds; returns
+     * whether anyone touched it. With {@code beforeGoal} the ball crossed a goal line this step:
+     * only the part of its path strictly before {@code tMax}, where the whole ball is over, is
+     * open, and a touch first puts the ball back where he met it.
+     */
+    private boolean resolvePickUp(double now, double tMax, boolean beforeGoal) {
+        if (beforeGoal && tMax <= 0) {
+            return false;
+        }
         int best = -1;
         double bestT = 2;
         double bestZ = 0;
@@ -305,6 +312,12 @@ public final class Match {
             // else has to react to it, which a fast ball does not allow.
             double reach = keeperHands ? keeperHandsReach(p, now) : p.index == passReceiver ? p.footReach : interceptReach(p);
             double t = Planar.closestT(p.x, p.y, prevBallX, prevBallY, ball.x, ball.y);
+            if (beforeGoal) {
+                if (t >= tMax) {
+                    // His nearest point is over the line already; before it he may still reach.
+                    t = Num.max(0, tMax - 1e-9);
+                }
+            }
             double bx = prevBallX + t * (ball.x - prevBallX);
             double by = prevBallY + t * (ball.y - prevBallY);
             double bz = prevBallZ + t * (ball.z - prevBallZ);
@@ -322,16 +335,32 @@ public final class Match {
             }
         }
         if (best < 0) {
-            return;
+            return false;
+        }
+        if (beforeGoal) {
+            ball.x = prevBallX + bestT * (ball.x - prevBallX);
+            ball.y = prevBallY + bestT * (ball.y - prevBallY);
+            ball.z = Num.max(ballParams.radius(), prevBallZ + bestT * (ball.z - prevBallZ));
         }
         Player p = players[best];
         best = settleContest(p);
         p = players[best];
         if (isKeeperInOwnArea(p) && shooter >= 0 && players[shooter].side != p.side) {
             keeperMeetsShot(p);
-            return;
+            return true;
         }
         firstTouch(p, bestZ, now);
+        return true;
+    }
+
+    /** The fraction of this step's path (taken straight) at which the whole ball is over a goal line. */
+    private double goalLineT() {
+        double line = Math.copySign(Pitch.HALF_LENGTH + ballParams.radius(), ball.x);
+        double dx = ball.x - prevBallX;
+        if (Math.abs(dx) < 1e-12) {
+            return 0;
+        }
+        return Num.max(0, Num.min(1, (line - prevBallX) / dx));
     }
 
     /**

@@ -20,8 +20,9 @@ import qsoccer.sim.Seeds;
  * The learning as a whole, in small: a `proposed` team trained for 20 five-minute matches plays
  * the rule team better than the untrained (random) team does. Six training seeds, each evaluated
  * over the same 40 matches as the random team, so that no lucky or unlucky seed decides.
- * Measured: goal difference -1.25 per match for the trained teams, -1.50 for the random team,
- * exactly the margin (-1.16 before the swept body contact, seeds ranging widely, -0.75 to -1.60;
+ * Measured: goal difference -1.23 per match for the trained teams, -1.50 for the random team,
+ * just over the margin (-1.25 with the swept body contact alone, exactly the margin; -1.16 before
+ * it, seeds ranging widely, -0.75 to -1.60;
  * -1.10 before defenders got the reward for the ball into
  * the box; -1.30 against -1.58 before the first-time
  * actions held the line while an opponent has the ball, -0.68 against -0.90 before the keeper's
