@@ -241,11 +241,9 @@ public final class Match {
             prevBallZ = ball.z;
             int flags = physics.step(ball, DT);
             boolean scored = (flags & (BallPhysics.GOAL_PLUS_X | BallPhysics.GOAL_MINUS_X)) != 0;
-            // A touch on the way comes before a goal in the same step: only strictly before the
-            // whole ball is over the line, and the ball goes back to where he met it.
-            if (resolvePickUp(now, scored ? goalLineT() : 1.0, scored) || !scored) {
-                // Taken, caught, parried or fumbled (a goal this step is void), or no goal at all.
-            } else {
+            // A touch on the way comes before a goal in the same step (taken, caught, parried or
+            // fumbled, the goal is void): only strictly before the whole ball is over the line.
+            if (!resolvePickUp(now, scored ? goalLineT() : 1.0, scored) && scored) {
                 goal((flags & BallPhysics.GOAL_PLUS_X) != 0 ? Side.HOME : Side.AWAY);
                 advanceClock();
                 return;
@@ -312,11 +310,9 @@ public final class Match {
             // else has to react to it, which a fast ball does not allow.
             double reach = keeperHands ? keeperHandsReach(p, now) : p.index == passReceiver ? p.footReach : interceptReach(p);
             double t = Planar.closestT(p.x, p.y, prevBallX, prevBallY, ball.x, ball.y);
-            if (beforeGoal) {
-                if (t >= tMax) {
-                    // His nearest point is over the line already; before it he may still reach.
-                    t = Num.max(0, tMax - 1e-9);
-                }
+            if (beforeGoal && t >= tMax) {
+                // His nearest point is over the line already; just before it he may still reach.
+                t = Num.max(0, tMax - 1e-9);
             }
             double bx = prevBallX + t * (ball.x - prevBallX);
             double by = prevBallY + t * (ball.y - prevBallY);
