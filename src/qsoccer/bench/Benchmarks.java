@@ -59,6 +59,24 @@ public final class Benchmarks {
         return v[repeats / 2];
     }
 
+    /** What one {@code System.nanoTime()} pair around nothing costs, in ns: the median of several rounds. */
+    private static double clockPairNanos() {
+        double[] rounds = new double[9];
+        long sink = 0;
+        for (int r = 0; r < rounds.length; r++) {
+            int n = 1_000_000;
+            long total = 0;
+            for (int i = 0; i < n; i++) {
+                long t0 = System.nanoTime();
+                total += System.nanoTime() - t0;
+            }
+            rounds[r] = (double) total / n;
+            sink += total;
+        }
+        Arrays.sort(rounds);
+        return sink == Long.MIN_VALUE ? 0 : rounds[rounds.length / 2];
+    }
+
     /** A trained network team, for the network-policy figures. */
     private static LearningTeam networkTeam() {
         LearningTeam t = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 1);
@@ -101,15 +119,16 @@ public final class Benchmarks {
             return minutes * 60 / ((System.nanoTime() - t0) / 1e9);
         });
         sink.figure("sim_realtime_factor_random_1thread", String.format(java.util.Locale.ROOT, "%.0f", rtRandom));
+        // Decisions as they come in a whole match of network players, each clocked, less what the
+        // two clock reads cost: repeating the decisions of one frozen moment instead would let
+        // the policy's cache and the branch predictor answer most of the work.
+        double clockPair = clockPairNanos();
         double decisions = median(() -> {
             Simulation s = new Simulation(home, away, minutes, 7, both(nets.policies(0, false), nets.policies(0, false)));
-            for (int i = 0; i < 2000; i++) {
-                s.tick();
-            }
-            int n = 200_000;
-            long t0 = System.nanoTime();
-            s.decideRepeatedly(n);
-            return n / ((System.nanoTime() - t0) / 1e9);
+            s.timeDecisions();
+            s.run();
+            double n = s.decisionCount();
+            return n / ((s.decisionNanos() - n * clockPair) / 1e9);
         });
         sink.figure("decisions_per_s_1thread", String.format(java.util.Locale.ROOT, "%.0f", decisions));
         Network net = new Network(Inputs.COUNT, LearningTeam.HIDDEN, Action.COUNT, new SplittableRandom(3));

@@ -41,6 +41,15 @@ public final class Encoder {
 
     /** The 35 inputs of player {@code self} at the match's current time, from his memory. */
     public static long encode(Match m, int self, Memory mem) {
+        Player me = m.player(self);
+        return encode(m, self, mem, me.cosHeading(), me.sinHeading());
+    }
+
+    /**
+     * The same, given the cosine and sine of his heading ({@link Player#cosHeading()} and
+     * {@link Player#sinHeading()}), which a decision computes once for this and the senses.
+     */
+    public static long encode(Match m, int self, Memory mem, double hx, double hy) {
         double now = m.time();
         Player me = m.player(self);
         Side side = me.side;
@@ -80,18 +89,9 @@ public final class Encoder {
         int oppFirst = Match.first(side.opponent());
         // Which opponents he knows of (memory younger than 3 s), as bits from oppFirst: the lane
         // and space tests below loop over these alone.
-        int knownOpp = 0;
-        for (int j = 0; j < Match.TEAM_SIZE; j++) {
-            if (mem.known(oppFirst + j, now)) {
-                knownOpp |= 1 << j;
-            }
-        }
-        double hx = me.cosHeading();
-        double hy = me.sinHeading();
-        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
-            if (!mem.known(j, now)) {
-                continue;
-            }
+        int knownOpp = knownMask(mem, oppFirst, now);
+        for (int k = knownOpp; k != 0; k &= k - 1) {
+            int j = oppFirst + Integer.numberOfTrailingZeros(k);
             double dx = mem.x(j) - me.x;
             double dy = mem.y(j) - me.y;
             double d2 = dx * dx + dy * dy;
@@ -160,13 +160,13 @@ public final class Encoder {
         }
         // 26, 27: a known teammate with a free lane; a through pass if he is well ahead in space.
         int mateFirst = Match.first(side);
+        // The teammates he knows of, himself left out, as bits from mateFirst.
+        int knownMates = knownMask(mem, mateFirst, now) & ~(1 << (self - mateFirst));
         boolean canPass = false;
         boolean through = false;
         double myGoalDist = Planar.dist(ox, oy, Pitch.HALF_LENGTH, 0);
-        for (int t = mateFirst; t < mateFirst + Match.TEAM_SIZE && !through; t++) {
-            if (t == self || !mem.known(t, now)) {
-                continue;
-            }
+        for (int k = knownMates; k != 0 && !through; k &= k - 1) {
+            int t = mateFirst + Integer.numberOfTrailingZeros(k);
             double tx = mem.x(t);
             double ty = mem.y(t);
             double tox = sign * tx;
@@ -210,10 +210,8 @@ public final class Encoder {
         double sy = ballKnown ? bwy : me.y;
         boolean clear = true;
         int oppKeeper = m.keeper(side.opponent());
-        for (int j = oppFirst; j < oppFirst + Match.TEAM_SIZE; j++) {
-            if (j == oppKeeper || !mem.known(j, now)) {
-                continue;
-            }
+        for (int k = knownOpp & ~(1 << (oppKeeper - oppFirst)); k != 0; k &= k - 1) {
+            int j = oppFirst + Integer.numberOfTrailingZeros(k);
             if (Planar.inTriangle(mem.x(j), mem.y(j), sx, sy, goalX, Pitch.GOAL_HALF_WIDTH,
                     goalX, -Pitch.GOAL_HALF_WIDTH)) {
                 clear = false;
@@ -224,8 +222,9 @@ public final class Encoder {
             b = set(b, CLEAR_FOR_SHOOT);
         }
         // 31: a teammate known to be in the attacking third.
-        for (int t = mateFirst; t < mateFirst + Match.TEAM_SIZE; t++) {
-            if (t != self && mem.known(t, now) && sign * mem.x(t) > Zones.THIRD) {
+        for (int k = knownMates; k != 0; k &= k - 1) {
+            int t = mateFirst + Integer.numberOfTrailingZeros(k);
+            if (sign * mem.x(t) > Zones.THIRD) {
                 b = set(b, TEAMMATE_IN_OPPONENT_AREA);
                 break;
             }
@@ -234,6 +233,17 @@ public final class Encoder {
         // the order of Role's constants GK, DEF, MID, ATT; InputsTest checks the order).
         b = set(b, I_AM_GOALKEEPER + me.role.ordinal());
         return b;
+    }
+
+    /** The objects {@code first .. first+10} he knows of (memory younger than 3 s), as bits from {@code first}. */
+    private static int knownMask(Memory mem, int first, double now) {
+        int mask = 0;
+        for (int j = 0; j < Match.TEAM_SIZE; j++) {
+            if (mem.known(first + j, now)) {
+                mask |= 1 << j;
+            }
+        }
+        return mask;
     }
 
     /**

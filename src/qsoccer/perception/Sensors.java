@@ -35,10 +35,17 @@ public final class Sensors {
 
     /** Perceives the world for player {@code self} now, updating his memory. */
     public static void perceive(Match m, int self, Memory mem, SplittableRandom rng) {
+        Player me = m.player(self);
+        perceive(m, self, mem, rng, me.cosHeading(), me.sinHeading());
+    }
+
+    /**
+     * The same, given the cosine and sine of his heading ({@link Player#cosHeading()} and
+     * {@link Player#sinHeading()}), which a decision computes once for this and the encoder.
+     */
+    public static void perceive(Match m, int self, Memory mem, SplittableRandom rng, double hx, double hy) {
         double now = m.time();
         Player me = m.player(self);
-        double hx = me.cosHeading();
-        double hy = me.sinHeading();
         mem.startPerception(now);
         mem.see(self, me.x, me.y, now, Memory.AROUND);
         for (int j = 0; j < Match.PLAYERS; j++) {
@@ -79,8 +86,15 @@ public final class Sensors {
                                  double now, SplittableRandom rng) {
         double dx = ox - me.x;
         double dy = oy - me.y;
-        double dist = Math.sqrt(dx * dx + dy * dy);
-        byte sense = sectorOf(dx * hx + dy * hy, hx * dy - hy * dx, dist);
+        double along = dx * hx + dy * hy;
+        double d2 = dx * dx + dy * dy;
+        // Behind him and beyond the all-round range: outside the cone and not around, so not
+        // perceived, which the full test below would find too (no draw, nothing remembered).
+        if (along < 0 && d2 > BEHIND_SKIP_D2) {
+            return false;
+        }
+        double dist = Math.sqrt(d2);
+        byte sense = sectorOf(along, hx * dy - hy * dx, dist);
         if (dist > AROUND_RANGE) {
             if (sense == Memory.NOT_SEEN || dist > me.viewRange) {
                 return false;
@@ -102,6 +116,9 @@ public final class Sensors {
     }
 
     private static final double COS_CONE = Math.cos(CONE_HALF_ANGLE);
+    // A little beyond AROUND_RANGE squared, so that the square root of anything above it is
+    // beyond AROUND_RANGE whatever its rounding; the cone (under 90 degrees) never reaches behind.
+    private static final double BEHIND_SKIP_D2 = (AROUND_RANGE + 0.01) * (AROUND_RANGE + 0.01);
     private static final double COS_CENTRE = Math.cos(CENTRE_HALF_ANGLE);
 
     /**

@@ -32,6 +32,9 @@ public final class Simulation {
     private final List<DecisionListener> decisionListeners = new ArrayList<>();
     private final List<TickListener> tickListeners = new ArrayList<>();
     private long decisionCount;
+    // Off unless measuring: two clock reads per decision are a few per cent of one.
+    private boolean timeDecisions;
+    private long decisionNanos;
 
     /**
      * @param home     home team sheet
@@ -93,6 +96,19 @@ public final class Simulation {
         decisionListeners.add(l);
     }
 
+    /**
+     * Clocks every decision from now on (perceive, encode, choose, start the action), for
+     * measuring what a decision costs in play; {@link #decisionNanos} adds the times up.
+     */
+    public void timeDecisions() {
+        timeDecisions = true;
+    }
+
+    /** The clock time of the decisions made since {@link #timeDecisions}, clock reads included. */
+    public long decisionNanos() {
+        return decisionNanos;
+    }
+
     /** Adds a receiver called after every step. */
     public void addTickListener(TickListener l) {
         tickListeners.add(l);
@@ -114,7 +130,13 @@ public final class Simulation {
             boolean has = controller == i;
             // Gaining or losing the ball makes the running action's legality moot: decide at once.
             if (now >= p.nextDecision - 1e-9 || has != hadBall[i]) {
-                decide(p, has, now);
+                if (timeDecisions) {
+                    long t0 = System.nanoTime();
+                    decide(p, has, now);
+                    decisionNanos += System.nanoTime() - t0;
+                } else {
+                    decide(p, has, now);
+                }
             }
         }
         for (int i = 0; i < Match.PLAYERS; i++) {
@@ -126,25 +148,15 @@ public final class Simulation {
         }
     }
 
-    /**
-     * Makes {@code n} decisions at the current moment, cycling over the players, without stepping
-     * the world: for measuring the cost of a decision (perceive, encode, choose, start the action).
-     */
-    public void decideRepeatedly(int n) {
-        double now = match.time();
-        int controller = match.controller();
-        for (int k = 0; k < n; k++) {
-            int i = k % Match.PLAYERS;
-            decide(match.player(i), controller == i, now);
-        }
-    }
-
     private void decide(Player p, boolean has, double now) {
         int i = p.index;
-        Sensors.perceive(match, i, memories[i], seeds.perception());
+        // The heading's cosine and sine once, for the senses and the encoder.
+        double hx = p.cosHeading();
+        double hy = p.sinHeading();
+        Sensors.perceive(match, i, memories[i], seeds.perception(), hx, hy);
         Decision d = decisions[i];
         // The encoder only reads the world and the memory, so skipping it changes nothing else.
-        d.inputs = readsInputs[i] || !decisionListeners.isEmpty() ? Encoder.encode(match, i, memories[i]) : 0L;
+        d.inputs = readsInputs[i] || !decisionListeners.isEmpty() ? Encoder.encode(match, i, memories[i], hx, hy) : 0L;
         d.legalMask = Action.legalMask(has);
         d.role = p.role;
         d.player = i;

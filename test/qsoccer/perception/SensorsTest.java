@@ -190,6 +190,26 @@ class SensorsTest {
     }
 
     @Test
+    @DisplayName("an object behind him beyond 4 m is not perceived and takes no random draw, however near the border")
+    void behindBeyondAroundDrawsNothing() {
+        // Just past the border (the full test's side of the shortcut's margin), past the margin,
+        // and far: the same random stream afterwards as with the object out of sight far away.
+        for (double d : new double[] {Sensors.AROUND_RANGE + 1e-6, Sensors.AROUND_RANGE + 0.005,
+                Sensors.AROUND_RANGE + 0.02, 30}) {
+            for (double rel : new double[] {180, 120, -95}) {
+                Scene s = observerWithOpponent(0, d, rel);
+                SplittableRandom rng = new SplittableRandom(31);
+                s.perceive(rng);
+                assertFalse(s.mem.seenNow(AWAY_DEF), "distance " + d + ", bearing " + rel);
+                Scene ref = observerWithOpponent(0, 30, 180);
+                SplittableRandom refRng = new SplittableRandom(31);
+                ref.perceive(refRng);
+                assertEquals(refRng.nextLong(), rng.nextLong(), "distance " + d + ", bearing " + rel);
+            }
+        }
+    }
+
+    @Test
     @DisplayName("beyond the view range nothing is seen; near the limit some are missed; well inside none")
     void rangeAndMisses() {
         Scene probe = observerWithOpponent(0, 10, 0);
