@@ -213,8 +213,9 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
         if (total == 0) {
             throw new IllegalArgumentException("every weight is 0");
         }
+        WeightedDraw draw = new WeightedDraw(cumulative);
         for (long s = 0; s < steps; s++) {
-            int e = drawn(cumulative, rng.nextLong(total));
+            int e = draw.index(rng.nextLong(total));
             if (legalMasks == null) {
                 net.trainExample(inputs[e], targets[e], rate);
             } else {
@@ -223,7 +224,10 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
         }
     }
 
-    /** The example whose cumulative weight range holds {@code x}: the first e with x < cumulative[e]. */
+    /**
+     * The example whose cumulative weight range holds {@code x}: the first e with x < cumulative[e],
+     * by binary search over all of them (the reference {@link WeightedDraw} must agree with).
+     */
     static int drawn(long[] cumulative, long x) {
         int lo = 0;
         int hi = cumulative.length - 1;
