@@ -138,8 +138,9 @@ public final class FramePainter {
         double x = f.x[i];
         double y = f.y[i];
         java.awt.Shape clip = g.getClip();
-        // The sectors stop at the pitch's edge only on screen: sensing itself is not clipped.
-        g.clip(PitchPainter.rect(v, -Viewport.HALF_X, -Viewport.HALF_Y, Viewport.HALF_X, Viewport.HALF_Y));
+        // The sectors stop at the walls, on the lines: the field is closed and there is nothing
+        // to see beyond (the senses themselves have no edge, and nothing stands out there).
+        g.clip(PitchPainter.rect(v, -Pitch.HALF_LENGTH, -Pitch.HALF_WIDTH, Pitch.HALF_LENGTH, Pitch.HALF_WIDTH));
         if (!labels) {
             Arc2D left = arc(v, x, y, range, h + c, e - c);
             Arc2D centre = arc(v, x, y, range, h - c, 2 * c);
