@@ -211,7 +211,15 @@ public final class FramePainter {
         }
         g.setStroke(old);
         String n = String.valueOf(sheet.number());
-        g.setFont(new Font(Font.SANS_SERIF, Font.BOLD, (int) Math.max(8, r * (n.length() > 1 ? 1.05 : 1.25))));
+        Font font = new Font(Font.SANS_SERIF, Font.BOLD, (int) Math.max(8, r * (n.length() > 1 ? 1.05 : 1.25)));
+        // In a small window the 8-pixel floor would spill a two-digit number over the disc's
+        // edge: shrink it to the disc's width, down to 6 pixels.
+        double room = 1.8 * r;
+        int width = g.getFontMetrics(font).stringWidth(n);
+        if (width > room && font.getSize() > 6) {
+            font = font.deriveFont((float) Math.max(6, Math.floor(font.getSize() * room / width)));
+        }
+        g.setFont(font);
         FontMetrics fm = g.getFontMetrics();
         g.setColor(Palette.SHIRT_TEXT);
         g.drawString(n, (float) (cx - fm.stringWidth(n) / 2.0), (float) (cy + (fm.getAscent() - fm.getDescent()) / 2.0));
