@@ -210,6 +210,8 @@ public final class Encoder {
         double sy = ballKnown ? bwy : me.y;
         boolean clear = true;
         int oppKeeper = m.keeper(side.opponent());
+        // The keeper's bit cleared; were he not on that side, the shift (by -11 to 21, taken mod
+        // 32) would clear a bit above the 11, so no outfielder is lost either way.
         for (int k = knownOpp & ~(1 << (oppKeeper - oppFirst)); k != 0; k &= k - 1) {
             int j = oppFirst + Integer.numberOfTrailingZeros(k);
             if (Planar.inTriangle(mem.x(j), mem.y(j), sx, sy, goalX, Pitch.GOAL_HALF_WIDTH,
