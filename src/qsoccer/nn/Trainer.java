@@ -229,17 +229,7 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
      * by binary search over all of them (the reference {@link WeightedDraw} must agree with).
      */
     static int drawn(long[] cumulative, long x) {
-        int lo = 0;
-        int hi = cumulative.length - 1;
-        while (lo < hi) {
-            int mid = (lo + hi) >>> 1;
-            if (cumulative[mid] > x) {
-                hi = mid;
-            } else {
-                lo = mid + 1;
-            }
-        }
-        return lo;
+        return WeightedDraw.firstAbove(cumulative, x, 0, cumulative.length - 1);
     }
 
     /**

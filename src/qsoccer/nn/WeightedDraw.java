@@ -40,8 +40,14 @@ final class WeightedDraw {
     /** The example whose cumulative weight range holds {@code x} ({@code 0 <= x < total}): the first e with x < cumulative[e]. */
     int index(long x) {
         int g = (int) (x / width);
-        int lo = guide[g];
-        int hi = guide[g + 1];
+        return firstAbove(cumulative, x, guide[g], guide[g + 1]);
+    }
+
+    /**
+     * The first e in {@code lo .. hi} with {@code x < cumulative[e]}, by binary search; that
+     * example must lie in the range (hi if none before it does).
+     */
+    static int firstAbove(long[] cumulative, long x, int lo, int hi) {
         while (lo < hi) {
             int mid = (lo + hi) >>> 1;
             if (cumulative[mid] > x) {
