@@ -8,6 +8,7 @@ import java.awt.Graphics2D;
 import java.awt.RenderingHints;
 import java.awt.Stroke;
 import java.awt.geom.Arc2D;
+import java.awt.geom.Area;
 import java.awt.geom.Ellipse2D;
 import java.awt.geom.Line2D;
 import java.util.List;
@@ -138,9 +139,15 @@ public final class FramePainter {
         double x = f.x[i];
         double y = f.y[i];
         java.awt.Shape clip = g.getClip();
-        // The sectors stop at the walls, on the lines: the field is closed and there is nothing
-        // to see beyond (the senses themselves have no edge, and nothing stands out there).
-        g.clip(PitchPainter.rect(v, -Pitch.HALF_LENGTH, -Pitch.HALF_WIDTH, Pitch.HALF_LENGTH, Pitch.HALF_WIDTH));
+        // The sectors stop at the walls on the lines and at the nets: the field is closed, and
+        // nothing can be out there to see (the senses themselves have no edge).
+        double l = Pitch.HALF_LENGTH;
+        double gy = Pitch.GOAL_HALF_WIDTH;
+        double gd = Pitch.GOAL_DEPTH;
+        Area field = new Area(PitchPainter.rect(v, -l, -Pitch.HALF_WIDTH, l, Pitch.HALF_WIDTH));
+        field.add(new Area(PitchPainter.rect(v, -l - gd, -gy, -l, gy)));
+        field.add(new Area(PitchPainter.rect(v, l, -gy, l + gd, gy)));
+        g.clip(field);
         if (!labels) {
             Arc2D left = arc(v, x, y, range, h + c, e - c);
             Arc2D centre = arc(v, x, y, range, h - c, 2 * c);
