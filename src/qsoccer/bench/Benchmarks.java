@@ -62,7 +62,6 @@ public final class Benchmarks {
     /** What one {@code System.nanoTime()} pair around nothing costs, in ns: the median of several rounds. */
     private static double clockPairNanos() {
         double[] rounds = new double[9];
-        long sink = 0;
         for (int r = 0; r < rounds.length; r++) {
             int n = 1_000_000;
             long total = 0;
@@ -71,10 +70,9 @@ public final class Benchmarks {
                 total += System.nanoTime() - t0;
             }
             rounds[r] = (double) total / n;
-            sink += total;
         }
         Arrays.sort(rounds);
-        return sink == Long.MIN_VALUE ? 0 : rounds[rounds.length / 2];
+        return rounds[rounds.length / 2];
     }
 
     /** A trained network team, for the network-policy figures. */

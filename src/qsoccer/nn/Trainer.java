@@ -225,14 +225,6 @@ public record Trainer(double rate, double maeTarget, int minEpochs, int patience
     }
 
     /**
-     * The example whose cumulative weight range holds {@code x}: the first e with x < cumulative[e],
-     * by binary search over all of them (the reference {@link WeightedDraw} must agree with).
-     */
-    static int drawn(long[] cumulative, long x) {
-        return WeightedDraw.firstAbove(cumulative, x, 0, cumulative.length - 1);
-    }
-
-    /**
      * The mean absolute error ({@code |t - y|} with one-hot {@code t}) and the agreement of
      * {@code net} on these examples. With masks, both count only each example's legal outputs
      * (those a player could choose there, and the only ones {@link #trainSampled} trains);

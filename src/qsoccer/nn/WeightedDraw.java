@@ -2,8 +2,8 @@ package qsoccer.nn;
 
 /**
  * Draws an example index in proportion to the examples' weights from a uniform draw, in about one
- * step: the same index as a binary search over the whole cumulative weights
- * ({@link Trainer#drawn}), which it narrows to a short range first.
+ * step: the same index as a binary search over all the cumulative weights, which it narrows to a
+ * short range first.
  *
  * <p>The draws {@code 0 .. total-1} are cut into buckets of {@code width} ({@code total / n}
  * rounded up). A guide table holds, for each bucket's first draw, the example that draw picks;

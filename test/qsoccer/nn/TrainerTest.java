@@ -243,8 +243,10 @@ class TrainerTest {
     void drawnFindsTheExampleWhoseCumulativeRangeHoldsTheDraw() {
         long[] cumulative = {2, 2, 5, 6};
         int[] expected = {0, 0, 2, 2, 2, 3};
+        WeightedDraw draw = new WeightedDraw(cumulative);
         for (long x = 0; x < 6; x++) {
-            assertEquals(expected[(int) x], Trainer.drawn(cumulative, x), "x = " + x);
+            assertEquals(expected[(int) x], WeightedDraw.firstAbove(cumulative, x, 0, cumulative.length - 1), "x = " + x);
+            assertEquals(expected[(int) x], draw.index(x), "x = " + x);
         }
     }
 

@@ -9,6 +9,10 @@ import org.junit.jupiter.api.Test;
 
 /** The guided draw picks exactly the example the full binary search picks. */
 class WeightedDrawTest {
+    private static int fullSearch(long[] c, long x) {
+        return WeightedDraw.firstAbove(c, x, 0, c.length - 1);
+    }
+
     private static long[] cumulative(int[] weights) {
         long[] c = new long[weights.length];
         long total = 0;
@@ -34,7 +38,7 @@ class WeightedDrawTest {
             long[] c = cumulative(w);
             WeightedDraw d = new WeightedDraw(c);
             for (long x = 0; x < c[n - 1]; x++) {
-                assertEquals(Trainer.drawn(c, x), d.index(x), "trial " + trial + ", x = " + x);
+                assertEquals(fullSearch(c, x), d.index(x), "trial " + trial + ", x = " + x);
             }
         }
     }
@@ -52,10 +56,10 @@ class WeightedDrawTest {
         long total = c[n - 1];
         for (int k = 0; k < 200_000; k++) {
             long x = r.nextLong(total);
-            assertEquals(Trainer.drawn(c, x), d.index(x), "x = " + x);
+            assertEquals(fullSearch(c, x), d.index(x), "x = " + x);
         }
-        assertEquals(Trainer.drawn(c, 0), d.index(0));
-        assertEquals(Trainer.drawn(c, total - 1), d.index(total - 1));
+        assertEquals(fullSearch(c, 0), d.index(0));
+        assertEquals(fullSearch(c, total - 1), d.index(total - 1));
     }
 
     @Test

@@ -194,6 +194,9 @@ class SensorsTest {
     void behindBeyondAroundDrawsNothing() {
         // Just past the border (the full test's side of the shortcut's margin), past the margin,
         // and far: the same random stream afterwards as with the object out of sight far away.
+        SplittableRandom refRng = new SplittableRandom(31);
+        observerWithOpponent(0, 30, 180).perceive(refRng);
+        long next = refRng.nextLong();
         for (double d : new double[] {Sensors.AROUND_RANGE + 1e-6, Sensors.AROUND_RANGE + 0.005,
                 Sensors.AROUND_RANGE + 0.02, 30}) {
             for (double rel : new double[] {180, 120, -95}) {
@@ -201,10 +204,7 @@ class SensorsTest {
                 SplittableRandom rng = new SplittableRandom(31);
                 s.perceive(rng);
                 assertFalse(s.mem.seenNow(AWAY_DEF), "distance " + d + ", bearing " + rel);
-                Scene ref = observerWithOpponent(0, 30, 180);
-                SplittableRandom refRng = new SplittableRandom(31);
-                ref.perceive(refRng);
-                assertEquals(refRng.nextLong(), rng.nextLong(), "distance " + d + ", bearing " + rel);
+                assertEquals(next, rng.nextLong(), "distance " + d + ", bearing " + rel);
             }
         }
     }
