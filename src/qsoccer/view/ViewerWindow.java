@@ -3,6 +3,7 @@ package qsoccer.view;
 import java.awt.BorderLayout;
 import java.awt.Dimension;
 import java.awt.FlowLayout;
+import java.awt.Point;
 import java.awt.event.ActionEvent;
 import java.awt.event.ComponentAdapter;
 import java.awt.event.ComponentEvent;
@@ -30,11 +31,13 @@ import javax.swing.JPanel;
 import javax.swing.JScrollPane;
 import javax.swing.JSplitPane;
 import javax.swing.JToggleButton;
+import javax.swing.JViewport;
 import javax.swing.KeyStroke;
 import javax.swing.SwingUtilities;
 import javax.swing.Timer;
 import javax.swing.filechooser.FileNameExtensionFilter;
 import javax.swing.plaf.basic.BasicSplitPaneUI;
+import javax.swing.text.DefaultCaret;
 
 import qsoccer.replay.DecisionRecord;
 import qsoccer.replay.Frame;
@@ -89,6 +92,8 @@ public final class ViewerWindow {
         timeline = new TimelineBar(playback);
 
         inspector.setEditable(false);
+        // The reader's place is kept by keepPlace; the caret must not scroll to itself on new text.
+        ((DefaultCaret) inspector.getCaret()).setUpdatePolicy(DefaultCaret.NEVER_UPDATE);
         inspector.setFocusable(false);
         inspector.putClientProperty(JEditorPane.HONOR_DISPLAY_PROPERTIES, Boolean.TRUE);
         JScrollPane side = new JScrollPane(inspector);
@@ -342,20 +347,28 @@ public final class ViewerWindow {
         }
         if (!html.equals(inspectorHtml)) {
             inspectorHtml = html;
-            // Keep the reader's place while the same player's page updates; a new player starts at the top.
-            int scroll = sel == inspectedPlayer && inspector.getParent() instanceof javax.swing.JViewport vp
-                    ? vp.getViewPosition().y : 0;
+            // Keep the reader's place (his line, not his pixels) while the same player's page
+            // updates; a new player starts at the top.
+            ReadingPlace.Place place = sel == inspectedPlayer && inspector.getParent() instanceof JViewport vp
+                    ? ReadingPlace.of(inspector, vp.getViewPosition().y) : null;
             inspectedPlayer = sel;
             inspector.setText(html);
-            SwingUtilities.invokeLater(() -> {
-                if (inspector.getParent() instanceof javax.swing.JViewport vp) {
-                    vp.setViewPosition(new java.awt.Point(0, Math.min(scroll,
-                            Math.max(0, inspector.getHeight() - vp.getHeight()))));
-                }
-            });
+            // At once, so that the page is never painted at the old pixels, and again once the
+            // pane has taken its new height.
+            keepPlace(place);
+            SwingUtilities.invokeLater(() -> keepPlace(place));
         }
         pitch.repaint();
         timeline.repaint();
+    }
+
+    // Scrolls the inspector to the reader's place in its new page (the top for a new player).
+    private void keepPlace(ReadingPlace.Place place) {
+        if (inspector.getParent() instanceof JViewport vp) {
+            int top = place == null ? 0 : (int) Math.round(ReadingPlace.top(inspector, place));
+            int bottom = inspector.getPreferredSize().height - vp.getHeight();
+            vp.setViewPosition(new Point(0, Math.max(0, Math.min(top, bottom))));
+        }
     }
 
     private void openFile() {
