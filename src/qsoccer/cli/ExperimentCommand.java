@@ -41,7 +41,8 @@ final class ExperimentCommand implements Command {
             For each variant and seed a learning team trains against the rule-based team in
             blocks of T matches; after each block its greedy team plays E evaluation matches
             on fresh seeds with no learning. The rule and random teams are evaluated too, as
-            reference lines. Writes to DIR: results.csv, learning-curve.png, knowledge.png,
+            reference lines. Writes to DIR: experiment.properties (the arguments),
+            results.csv, learning-curve.png, goal-difference.png, knowledge.png,
             summary.md, models/ (each team's model after its last block) and replays/ (an
             evaluation match of each variant's last block, for view). A run that is
             stopped can be started again with the same arguments and --out: it goes on from

@@ -8,6 +8,7 @@ import java.util.Set;
 
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
+import qsoccer.io.FolderLock;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.ModelFolder;
 import qsoccer.learn.TrainingRun;
@@ -46,7 +47,8 @@ final class TrainCommand implements Command {
                             by '+': decompose, transfer, network (e.g. decompose+network)
               --model DIR   the model folder to write
               --matches N   training matches (default 30)
-              --seed N      the run's seed (default 1)
+              --seed N      the run's seed (default 1); a continued run keeps the
+                            model's
               --minutes M   simulated minutes per match (default 10)
               --threads N   threads that retrain networks (default: one fewer than the
                             cores, at least 1, so that one plays the next match, and
@@ -88,6 +90,14 @@ final class TrainCommand implements Command {
         } catch (BadInputException e) {
             throw new BadInputException("--model: " + e.getMessage());
         }
+        // Two runs on one folder would each save over the other's work: one at a time.
+        try (FolderLock lock = FolderLock.acquire(dir, "--model", "another train")) {
+            return train(o, variant, matches, seed, minutes, dir, out, err);
+        }
+    }
+
+    private int train(Options o, Variant variant, int matches, long seed, double minutes, Path dir,
+                      PrintStream out, PrintStream err) {
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         ModelFolder.recover(dir);
@@ -101,6 +111,12 @@ final class TrainCommand implements Command {
             if (!team.variant().equals(variant)) {
                 throw new BadInputException("--model: " + dir + " holds a " + team.variant().name()
                         + " model, not " + variant.name());
+            }
+            // A continued run keeps the model's seed (its matches' seeds follow from it and the
+            // matches trained), so that 6 + 6 matches in lockstep are 12 in one run.
+            if (o.has("seed") && seed != team.seed()) {
+                throw new BadInputException("--seed: " + dir + " was trained with --seed " + team.seed()
+                        + ", and a continued run keeps it; give --seed " + team.seed() + " or leave it out");
             }
         } else {
             team = new LearningTeam(variant, home, seed);

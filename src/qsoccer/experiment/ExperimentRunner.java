@@ -14,6 +14,7 @@ import java.util.concurrent.atomic.AtomicLong;
 
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
+import qsoccer.io.FolderLock;
 import qsoccer.io.Folders;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.ModelFolder;
@@ -44,6 +45,9 @@ public final class ExperimentRunner {
 
     static final String ARGS_FILE = "experiment.properties";
     static final String RESULTS = "results.csv";
+    // The folders of each team's last model and of the replays.
+    private static final String MODELS = "models";
+    private static final String REPLAYS = "replays";
 
     private final ExperimentConfig config;
     private final Path out;
@@ -78,6 +82,13 @@ public final class ExperimentRunner {
     /** Runs (or resumes) the experiment and returns all rows in their final order. */
     public List<ResultRow> run() {
         prepareFolder();
+        // Two runs on one folder would do the same work twice and save over each other.
+        try (FolderLock lock = FolderLock.acquire(out, "--out", "another experiment")) {
+            return runLocked();
+        }
+    }
+
+    private List<ResultRow> runLocked() {
         rows.addAll(readExistingRows());
         List<Job> jobs = new ArrayList<>();
         for (int s = 0; s < config.seeds(); s++) {
@@ -110,6 +121,14 @@ public final class ExperimentRunner {
     private void prepareFolder() {
         if (Files.exists(out) && !Files.isDirectory(out)) {
             throw new BadInputException("--out: " + out + " is a file, expected a folder");
+        }
+        // The folders the run writes into later: a file in their place is refused now, before
+        // any match is played.
+        for (String sub : new String[] {MODELS, REPLAYS}) {
+            Path p = out.resolve(sub);
+            if (Files.exists(p) && !Files.isDirectory(p)) {
+                throw new BadInputException("--out: " + p + " is a file, expected a folder");
+            }
         }
         Path args = out.resolve(ARGS_FILE);
         String want = "# qsoccer experiment\n" + config.describe();
@@ -170,14 +189,29 @@ public final class ExperimentRunner {
         return r;
     }
 
-    /** Whether a row read back names a team, seed and block this experiment has. */
+    /**
+     * Whether a row read back names a team, seed and block this experiment has, with figures it
+     * could have written: counts not negative, as many evaluation matches as it plays, the
+     * training matches of its block, and MAE and agreement empty or between 0 and 1.
+     */
     private boolean belongs(ResultRow row) {
         boolean reference = Lineups.isWord(row.variant());
         boolean variant = config.variants().stream().anyMatch(v -> v.name().equals(row.variant()));
         if (row.seed() < 1 || row.seed() > config.seeds()) {
             return false;
         }
-        return reference ? row.block() == 0 : variant && row.block() >= 1 && row.block() <= config.blocks();
+        boolean place = reference ? row.block() == 0 : variant && row.block() >= 1 && row.block() <= config.blocks();
+        return place
+                && row.wins() >= 0 && row.draws() >= 0 && row.losses() >= 0
+                && row.matches() == config.evalMatches()
+                && row.goalsFor() >= 0 && row.goalsAgainst() >= 0
+                && row.knowledge() >= 0 && row.trainingSet() >= 0
+                && row.trainingMatches() == (long) row.block() * config.trainPerBlock()
+                && share(row.mae()) && share(row.agreement());
+    }
+
+    private static boolean share(double x) {
+        return Double.isNaN(x) || (x >= 0 && x <= 1);
     }
 
     private boolean hasRow(String variant, int seed, int block) {
@@ -229,7 +263,7 @@ public final class ExperimentRunner {
 
     /** Where a job keeps its team between blocks (and, at the end, the last block's model). */
     Path stateDir(String variant, int seed) {
-        return out.resolve("models").resolve(variant + "-seed" + (seed + 1));
+        return out.resolve(MODELS).resolve(variant + "-seed" + (seed + 1));
     }
 
     /** One variant and seed (or one reference team and seed). */
@@ -354,7 +388,7 @@ public final class ExperimentRunner {
         }
 
         Path replayFile() {
-            return out.resolve("replays").resolve(name + ".qsr");
+            return out.resolve(REPLAYS).resolve(name + ".qsr");
         }
 
         /**

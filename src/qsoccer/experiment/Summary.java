@@ -78,9 +78,12 @@ public final class Summary {
         sb.append("| team | matches | win | draw | loss | goal difference / match | knowledge |\n");
         sb.append("|---|---|---|---|---|---|---|\n");
         for (Line l : ls) {
-            sb.append(String.format(Locale.ROOT, "| %s | %d | %s | %s | %s | %+.2f [%+.2f, %+.2f] | %s |%n", l.variant(),
-                    l.matches(), rate(l.win()), rate(l.draw()), rate(l.loss()), l.goalDiff().mean(), l.goalDiff().low(),
-                    l.goalDiff().high(), knowledge(l, "%,.0f")));
+            // One seed gives no spread to take a t interval of.
+            String gd = c.seeds() < 2 ? String.format(Locale.ROOT, "%+.2f (one seed: no interval)", l.goalDiff().mean())
+                    : String.format(Locale.ROOT, "%+.2f [%+.2f, %+.2f]", l.goalDiff().mean(), l.goalDiff().low(),
+                            l.goalDiff().high());
+            sb.append(String.format(Locale.ROOT, "| %s | %d | %s | %s | %s | %s | %s |%n", l.variant(),
+                    l.matches(), rate(l.win()), rate(l.draw()), rate(l.loss()), gd, knowledge(l, "%,.0f")));
         }
         sb.append('\n').append(verdict(ls, rows)).append('\n');
         return sb.toString();

@@ -10,7 +10,8 @@ public final class Folders {
     private Folders() {}
 
     /**
-     * Whether {@code dir} is a folder with at least one entry in it; a missing path is not.
+     * Whether {@code dir} is a folder with at least one entry in it besides a {@link FolderLock}'s
+     * file; a missing path is not.
      *
      * @param what how the command names the folder in an error, e.g. {@code "--out"}
      */
@@ -19,7 +20,7 @@ public final class Folders {
             return false;
         }
         try (Stream<Path> entries = Files.list(dir)) {
-            return entries.findAny().isPresent();
+            return entries.anyMatch(e -> !FolderLock.isLockFile(e));
         } catch (IOException e) {
             throw new BadInputException(what + ": cannot read " + dir + ": " + AtomicFiles.describe(e));
         }

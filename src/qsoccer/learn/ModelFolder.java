@@ -15,6 +15,7 @@ import java.util.stream.Stream;
 import qsoccer.action.Action;
 import qsoccer.io.AtomicFiles;
 import qsoccer.io.BadInputException;
+import qsoccer.io.FolderLock;
 import qsoccer.io.Numbers;
 import qsoccer.knowledge.ExperienceFile;
 import qsoccer.match.TeamSheet;
@@ -152,7 +153,7 @@ public final class ModelFolder {
             return false;
         }
         try (Stream<Path> entries = Files.list(dir)) {
-            return entries.anyMatch(e -> !isLeftover(e.getFileName().toString()));
+            return entries.anyMatch(e -> !isLeftover(e.getFileName().toString()) && !FolderLock.isLockFile(e));
         } catch (IOException e) {
             throw new BadInputException("cannot read model folder " + dir + ": " + AtomicFiles.describe(e));
         }
@@ -286,6 +287,10 @@ public final class ModelFolder {
         }
         if (!Files.isDirectory(dir)) {
             throw new BadInputException("model folder " + dir + " does not exist");
+        }
+        // A folder that cannot be listed hides its manifest: say so, not that it has none.
+        if (!Files.isReadable(dir) || !Files.isExecutable(dir)) {
+            throw new BadInputException("cannot read model folder " + dir + ": permission denied");
         }
         Path manifest = dir.resolve(MANIFEST);
         if (!Files.isRegularFile(manifest)) {

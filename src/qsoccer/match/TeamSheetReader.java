@@ -29,6 +29,11 @@ public final class TeamSheetReader {
     public static final int COLUMNS = HEADER.size();
 
     private static final int FIRST_SKILL_COLUMN = 4; // 1-based, after number, name and role
+    /**
+     * The longest player name, in UTF-16 units: room for any real name, and far below what a
+     * replay's string field holds (65,535 bytes of UTF-8), which a longer name would overrun.
+     */
+    public static final int MAX_NAME = 100;
     // Only ASCII digits: Integer.parseInt alone would also take "+7" and non-Latin digits.
     private static final Pattern INTEGER = Pattern.compile("-?[0-9]{1,9}");
     private static final int MAX_SHOWN = 40; // keeps a pasted-in paragraph from flooding the message
@@ -141,6 +146,9 @@ public final class TeamSheetReader {
         String name = fields[1];
         if (name.isEmpty()) {
             throw fail(lineNo, column(1) + ": name is empty");
+        }
+        if (name.length() > MAX_NAME) {
+            throw fail(lineNo, column(1) + ": name has " + name.length() + " characters, at most " + MAX_NAME);
         }
         Role role = Role.find(fields[2]).orElseThrow(() -> fail(lineNo, column(2) + ": unknown role "
                 + quoted(fields[2]) + ", expected " + Role.expectedCodes()));

@@ -13,6 +13,8 @@ import java.util.List;
 import org.junit.jupiter.api.Test;
 import org.junit.jupiter.api.io.TempDir;
 
+import qsoccer.io.FolderLock;
+
 /** train, evaluate, match with a model, and experiment: their output and their refusals. */
 class LearningCommandsTest {
     @TempDir
@@ -52,6 +54,40 @@ class LearningCommandsTest {
         assertTrue(Files.readString(m.resolve("manifest.properties")).contains("matches_trained=3"));
         MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "1",
                 "--model", m.toString()), "proposed");
+        // A continued run keeps the model's seed: another is refused, not ignored.
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "proposed", "--matches", "1",
+                "--model", m.toString(), "--seed", "2"), "--seed: " + m + " was trained with --seed 1");
+        assertTrue(Files.readString(m.resolve("manifest.properties")).contains("matches_trained=3"), "left alone");
+    }
+
+    @Test
+    void aFolderThatAnotherCommandIsWritingIsRefused() throws IOException {
+        Path m = tmp.resolve("busy");
+        try (FolderLock held = FolderLock.acquire(m, "--model", "a test")) {
+            MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "1",
+                    "--minutes", "0.25", "--model", m.toString(), "--quiet"), "--model: " + m + " is in use by another train");
+        }
+        assertTrue(Files.notExists(m.resolve("manifest.properties")), "nothing written");
+        CliRunner r = CliRunner.run("train", "--variant", "plain", "--matches", "1", "--minutes", "0.25", "--model",
+                m.toString(), "--quiet");
+        assertEquals(0, r.code, r.err);
+
+        Path out = tmp.resolve("busy-exp");
+        String[] exp = {"experiment", "--variants", "plain", "--seeds", "1", "--blocks", "1", "--train-per-block", "1",
+                "--eval-matches", "1", "--minutes", "0.25", "--out", out.toString(), "--quiet"};
+        try (FolderLock held = FolderLock.acquire(out, "--out", "a test")) {
+            MatchCommandTest.expectUserError(CliRunner.run(exp), "--out: " + out + " is in use by another experiment");
+        }
+        assertEquals(0, CliRunner.run(exp).code, "free again once the lock is let go");
+    }
+
+    @Test
+    void anExperimentRefusesAFileWhereItsModelsGoBeforePlaying() throws IOException {
+        Path out = Files.createDirectories(tmp.resolve("models-file"));
+        Files.writeString(out.resolve("models"), "x\n");
+        MatchCommandTest.expectUserError(CliRunner.run("experiment", "--quick", "--quiet", "--out", out.toString()),
+                "--out: " + out.resolve("models") + " is a file, expected a folder");
+        assertTrue(Files.notExists(out.resolve("results.csv")), "no match was played");
     }
 
     @Test
@@ -201,7 +237,9 @@ class LearningCommandsTest {
         for (String f : new String[] {"results.csv", "learning-curve.png", "goal-difference.png", "knowledge.png", "summary.md"}) {
             assertTrue(Files.size(out.resolve(f)) > 0, f);
         }
-        assertTrue(Files.readString(out.resolve("summary.md")).contains("| proposed |"));
+        String summary = Files.readString(out.resolve("summary.md"));
+        assertTrue(summary.contains("| proposed |"));
+        assertTrue(summary.contains("(one seed: no interval)"), "one seed has no spread to take an interval of");
         assertTrue(Files.size(out.resolve("replays/proposed.qsr")) > 0, "one replay per variant is kept");
         assertEquals(0, CliRunner.run("render", out.resolve("replays/plain.qsr").toString(), "--at", "5", "--out",
                 tmp.resolve("f.png").toString()).code);

@@ -165,6 +165,23 @@ class ExperimentRunnerTest {
         Files.write(results, List.of(lines.get(0), String.join(",", f)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment"), e.getMessage());
+        // Figures the experiment could not have written: a negative count, matches that do not
+        // add up to its evaluation matches, training matches not of the block, an MAE above 1.
+        String[] good = lines.get(3).split(",", -1);
+        int[][] edits = {{5, -1}, {4, Integer.parseInt(good[4]) + 1}, {3, Integer.parseInt(good[3]) + 1}};
+        for (int[] edit : edits) {
+            String[] g = good.clone();
+            g[edit[0]] = Integer.toString(edit[1]);
+            Files.write(results, List.of(lines.get(0), String.join(",", g)));
+            e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
+            assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment"),
+                    String.join(",", g) + ": " + e.getMessage());
+        }
+        String[] badMae = good.clone();
+        badMae[11] = "2.5";
+        Files.write(results, List.of(lines.get(0), String.join(",", badMae)));
+        e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
+        assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment"), e.getMessage());
         // A row given twice.
         Files.write(results, List.of(lines.get(0), lines.get(3), lines.get(3)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());

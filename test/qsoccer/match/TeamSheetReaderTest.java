@@ -222,6 +222,13 @@ class TeamSheetReaderTest {
     }
 
     @Test
+    void nameTooLong() throws IOException {
+        // A replay stores a name in at most 65,535 bytes: a sheet may not ask for more.
+        assertRefused(withField(8, 2, "é".repeat(40_000)), ":8: column 2 (name): name has 40000 characters, at most 100");
+        assertRefused(withField(8, 2, "x".repeat(101)), ":8: column 2 (name): name has 101 characters, at most 100");
+    }
+
+    @Test
     void quotedName() throws IOException {
         assertRefused(withField(8, 2, "\"Smith\""), ":8: column 2 (name): quotes are not supported");
     }
