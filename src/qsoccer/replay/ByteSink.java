@@ -61,10 +61,19 @@ final class ByteSink {
         buf[size++] = (byte) z;
     }
 
-    /** A string as an unsigned 16-bit byte count and UTF-8 bytes (names are short; longer ones are cut). */
+    /**
+     * A string as an unsigned 16-bit byte count and UTF-8 bytes (names are short; a longer one is
+     * cut at the last whole character that fits, so the reader, which refuses malformed UTF-8,
+     * can read it).
+     */
     void string(String s) {
         byte[] b = s.getBytes(StandardCharsets.UTF_8);
         int n = Math.min(b.length, 0xFFFF);
+        // Byte n starts the part cut off: while it continues a character (10xxxxxx), that
+        // character's start lies before the cut and is left out too.
+        while (n < b.length && n > 0 && (b[n] & 0xC0) == 0x80) {
+            n--;
+        }
         u16(n);
         room(n);
         System.arraycopy(b, 0, buf, size, n);
