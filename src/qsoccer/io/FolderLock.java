@@ -43,7 +43,7 @@ public final class FolderLock implements AutoCloseable {
                 l = null; // held by this same process
             }
             if (l == null) {
-                ch.close();
+                closeQuietly(ch);
                 throw new BadInputException(what + ": " + dir + " is in use by " + who + "; wait for it to end");
             }
             return new FolderLock(ch, l);
