@@ -10,6 +10,10 @@ import qsoccer.physics.Pitch;
 
 /** Behaviours of the movement actions (1-14 and 28): where to run, or where to take the ball. */
 final class Moves {
+    // Looking for the ball: always this far ahead of the heading, more than a step's turn, so he
+    // turns at his full rate.
+    private static final double SCAN_AHEAD = Angles.rad(90);
+
     private Moves() {}
 
     /**
@@ -98,8 +102,17 @@ final class Moves {
         return false;
     }
 
-    /** 1: turn on the spot to face the ball. */
+    /**
+     * 1: turn on the spot to face the ball; one who does not know where it is (not seen for 3 s)
+     * looks around for it, turning on at his full rate, so that each decision senses another part
+     * of the pitch. Facing where the stale memory puts it instead can leave him looking at the same
+     * empty spot for minutes (a shot that went wide, extrapolated past the goal line).
+     */
     static final Behaviour TURN_TO_BALL = (c, p) -> {
+        if (!c.ballKnown(p)) {
+            p.standFacing(Angles.wrap(p.heading + SCAN_AHEAD));
+            return false;
+        }
         double b = ActionContext.bearing(p, c.ballX(p), c.ballY(p));
         p.standFacing(b);
         return Math.abs(Angles.diff(b, p.heading)) < Angles.rad(10);
