@@ -32,8 +32,10 @@ public final class InspectorText {
         b.append("<div style='font-size:13px;color:").append(Palette.hex(Palette.team(MatchInfo.side(i))))
                 .append("'><b>").append(esc(team)).append(' ').append(s.number()).append(" &nbsp;")
                 .append(esc(s.name())).append("</b></div>");
-        b.append("team ").append(esc(info.sheet(MatchInfo.side(i)).name())).append(" (").append(team)
-                .append("), ").append(s.role().code()).append(" - ").append(s.role().label())
+        String sheet = info.sheet(MatchInfo.side(i)).name();
+        // The side in brackets only when the sheet's name does not already say it.
+        b.append("team ").append(esc(sheet)).append(sheet.equals(team) ? "" : " (" + esc(team) + ")")
+                .append(", ").append(s.role().code()).append(" - ").append(s.role().label())
                 .append("<br>policy <b>").append(esc(info.policies().get(i))).append("</b>");
         b.append(String.format(Locale.ROOT, "<br>view range %.1f m, decides every %.2f s", body.viewRange,
                 body.decisionInterval));

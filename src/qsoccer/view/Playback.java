@@ -94,20 +94,27 @@ public final class Playback {
     }
 
     /**
-     * Pauses and moves to the frame after the one nearest to now: the clock shows the nearest
-     * frame's time, so every step shows a new one (paused at 1.37 s, shown as 1.4, it goes to 1.5).
+     * Pauses and moves to the frame after the one the clock shows: the clock cuts to the tenth
+     * ({@link Clock#precise}), so paused at 1.37 s, shown as 1.3, a step goes to 1.4, and every
+     * step shows the next tenth.
      */
     public void stepForward() {
         playing = false;
         double fs = source.info().frameSeconds();
-        setTime((Math.round(time / fs) + 1) * fs);
+        setTime((shownFrame(fs) + 1) * fs);
     }
 
-    /** Pauses and moves to the frame before the one nearest to now. */
+    /** Pauses and moves to the frame before the one the clock shows. */
     public void stepBack() {
         playing = false;
         double fs = source.info().frameSeconds();
-        setTime((Math.round(time / fs) - 1) * fs);
+        setTime((shownFrame(fs) - 1) * fs);
+    }
+
+    // The frame the clock shows: cut, as the clock cuts, with the same allowance for a time that
+    // lies a rounding error below a frame.
+    private long shownFrame(double fs) {
+        return (long) Math.floor(time / fs + 1e-6);
     }
 
     /** Jumps {@link #JUMP} seconds forward (or back, with a negative sign). */

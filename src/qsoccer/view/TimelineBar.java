@@ -48,6 +48,10 @@ final class TimelineBar extends JComponent {
     private void seekTo(int px) {
         double len = playback.source().info().length();
         double t = (px - PAD) / (double) Math.max(1, getWidth() - 2 * PAD) * len;
+        // The bar's last pixel is full time (a pixel short of it is a frame or more short).
+        if (px >= getWidth() - PAD - 1) {
+            t = len;
+        }
         // Onto a frame, as stepping lands: a click falls between frames (a pixel is 0.4 s here).
         double frame = playback.source().info().frameSeconds();
         t = Math.round(t / frame) * frame;

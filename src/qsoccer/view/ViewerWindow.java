@@ -98,7 +98,7 @@ public final class ViewerWindow {
         inspector.putClientProperty(JEditorPane.HONOR_DISPLAY_PROPERTIES, Boolean.TRUE);
         JScrollPane side = new JScrollPane(inspector);
         side.setPreferredSize(new Dimension(INSPECTOR_WIDTH, 600));
-        side.setMinimumSize(new Dimension(120, 100));
+        side.setMinimumSize(new Dimension(220, 100));
         side.setBorder(BorderFactory.createEmptyBorder());
         // A divider the user can drag: in a small window the inspector gives up width to the
         // pitch; a larger window's extra width goes to the pitch.
@@ -319,6 +319,7 @@ public final class ViewerWindow {
             failureShown = true;
             JOptionPane.showMessageDialog(frame, "The match stopped: " + playback.source().failure(), "qsoccer",
                     JOptionPane.ERROR_MESSAGE);
+            regainFocus();
         }
     }
 
@@ -374,10 +375,20 @@ public final class ViewerWindow {
     private void openFile() {
         JFileChooser chooser = new JFileChooser(new File("."));
         chooser.setFileFilter(new FileNameExtensionFilter("qsoccer replays (*.qsr)", "qsr"));
-        if (chooser.showOpenDialog(frame) != JFileChooser.APPROVE_OPTION) {
+        int answer = chooser.showOpenDialog(frame);
+        regainFocus();
+        if (answer != JFileChooser.APPROVE_OPTION) {
             return;
         }
         open(chooser.getSelectedFile().toPath());
+    }
+
+    // After a dialog the keys must reach this window again; a desktop's window manager gives the
+    // focus back, a bare X server (or a manager that does not) leaves it nowhere.
+    private void regainFocus() {
+        frame.toFront();
+        frame.requestFocus();
+        pitch.requestFocusInWindow();
     }
 
     /** Loads another replay into this window, or shows the one-line reason it cannot. */
@@ -385,6 +396,7 @@ public final class ViewerWindow {
         Viewer.Loaded l = Viewer.load(file);
         if (l.error() != null) {
             JOptionPane.showMessageDialog(frame, l.error(), "Cannot open replay", JOptionPane.ERROR_MESSAGE);
+            regainFocus();
             return;
         }
         FrameSource old = playback.source();

@@ -65,9 +65,24 @@ class PlaybackTest {
         assertEquals(9.9, p.time(), 1e-9, "from the frame the clock shows (10.0)");
         p.seek(1.37);
         p.stepForward();
-        assertEquals(1.5, p.time(), 1e-9, "the clock shows 1.4 at 1.37: the step shows 1.5");
+        assertEquals(1.4, p.time(), 1e-9, "the clock shows 1.3 at 1.37: the step shows 1.4");
+        // Between frames, each step shows the tenth next to the one shown, never one skipped or
+        // the same one again.
+        for (int k = 0; k < 77; k++) {
+            double t = 5.0 + 0.013 * k;
+            p.seek(t);
+            String shown = Clock.precise(t);
+            int tenths = Integer.parseInt(shown.substring(3, 5)) * 10 + (shown.charAt(6) - '0');
+            p.stepForward();
+            assertEquals(tenths + 1, Math.round(p.time() * 10), "forward from " + shown + " (" + t + ")");
+            p.seek(t);
+            p.stepBack();
+            assertEquals(tenths - 1, Math.round(p.time() * 10), "back from " + shown + " (" + t + ")");
+        }
+        p.seek(1.37);
+        p.stepForward();
         p.jump(1);
-        assertEquals(6.5, p.time(), 1e-9);
+        assertEquals(6.4, p.time(), 1e-9);
         p.seek(-3);
         assertEquals(0, p.time());
         p.seek(1e9);

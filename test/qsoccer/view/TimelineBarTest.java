@@ -4,6 +4,8 @@ import static org.junit.jupiter.api.Assertions.assertEquals;
 import static org.junit.jupiter.api.Assertions.assertFalse;
 
 import java.awt.Graphics2D;
+import java.awt.event.InputEvent;
+import java.awt.event.MouseEvent;
 import java.awt.image.BufferedImage;
 import java.util.List;
 
@@ -48,6 +50,24 @@ class TimelineBarTest {
                 assertEquals(Palette.DIM_TEXT.getRGB(), img.getRGB(tx, h / 2 + 5), "tick at minute " + m);
             }
         }
+    }
+
+    @Test
+    void aClickOnTheBarsLastPixelIsFullTime() {
+        Playback p = new Playback(Matches.recorded(1, 5));
+        TimelineBar bar = new TimelineBar(p);
+        bar.setSize(600, 30);
+        click(bar, 600 - 12 - 1);
+        assertEquals(p.source().lastTime(), p.time(), 1e-9, "the end, as End gives");
+        click(bar, 12);
+        assertEquals(0, p.time(), 1e-9, "the first pixel is kick-off");
+        click(bar, 300);
+        assertEquals(150, p.time(), 0.5, "the middle is half of the 5 minutes");
+    }
+
+    private static void click(TimelineBar bar, int x) {
+        bar.dispatchEvent(new MouseEvent(bar, MouseEvent.MOUSE_PRESSED, 0, InputEvent.BUTTON1_DOWN_MASK, x, 15, 1,
+                false, MouseEvent.BUTTON1));
     }
 
     @Test
