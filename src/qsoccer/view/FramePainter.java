@@ -368,19 +368,26 @@ public final class FramePainter {
     }
 
     private static void help(Graphics2D g, Viewport v, List<String> lines) {
-        Font font = new Font(Font.MONOSPACED, Font.PLAIN, (int) Math.max(11, Math.min(16, v.scale() * 1.4)));
-        g.setFont(font);
-        FontMetrics fm = g.getFontMetrics();
-        int w = 0;
-        for (String l : lines) {
-            w = Math.max(w, fm.stringWidth(l));
-        }
+        // As large as the window's scale asks, but small enough for the box to fit the drawn
+        // pitch (not over the height strip), down to a size that can still be read.
+        int size = (int) Math.max(11, Math.min(16, v.scale() * 1.4));
+        FontMetrics fm;
+        int w;
+        do {
+            g.setFont(new Font(Font.MONOSPACED, Font.PLAIN, size));
+            fm = g.getFontMetrics();
+            w = 0;
+            for (String l : lines) {
+                w = Math.max(w, fm.stringWidth(l));
+            }
+        } while (w + 40 > 2 * v.len(Viewport.HALF_X) && --size >= 7);
         int lh = fm.getHeight();
         int bw = w + 40;
         int bh = lh * lines.size() + 30;
         int x = (int) (v.originX() - bw / 2.0);
         int y = (int) (v.originY() - bh / 2.0);
-        g.setColor(new Color(10, 16, 12, 215));
+        // Nearly opaque: the players under it would show through the keys' text.
+        g.setColor(new Color(10, 16, 12, 240));
         g.fillRoundRect(x, y, bw, bh, 14, 14);
         g.setColor(Palette.SELECTION);
         g.drawRoundRect(x, y, bw, bh, 14, 14);
