@@ -76,6 +76,9 @@ public final class FramePainter {
         if (selected) {
             sensors(g, v, info, f, o.selected(), true);
         }
+        if (o.zones()) {
+            PitchPainter.legend(g, v, selected ? MatchInfo.side(o.selected()).attackSign() : 0);
+        }
         strip(g, v, f);
         scoreboard(g, v, info, f, o.status());
         if (o.banner() != null) {

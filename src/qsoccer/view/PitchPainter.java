@@ -18,7 +18,7 @@ import qsoccer.physics.Pitch;
 /**
  * Draws the pitch to scale: grass, lines, centre circle, penalty and goal areas, penalty spots
  * and arcs, goals with their nets, and on demand the encoder's zones (thesis Figure 4-1) from the
- * {@link Zones} constants, translucent, with a legend.
+ * {@link Zones} constants, translucent, and their legend (which the frame draws last).
  */
 public final class PitchPainter {
     private PitchPainter() {}
@@ -40,9 +40,6 @@ public final class PitchPainter {
         }
         lines(g, v);
         goals(g, v);
-        if (zones) {
-            legend(g, v, attackSign);
-        }
     }
 
     private static void grass(Graphics2D g, Viewport v) {
@@ -177,7 +174,11 @@ public final class PitchPainter {
         g.setStroke(old);
     }
 
-    private static void legend(Graphics2D g, Viewport v, int attackSign) {
+    /**
+     * The zones' legend, bottom left; drawn last of the picture (by {@link FramePainter}) so that
+     * the view sectors do not cross it.
+     */
+    static void legend(Graphics2D g, Viewport v, int attackSign) {
         String centering = attackSign > 0 ? "centering area (attacking ->)"
                 : attackSign < 0 ? "centering area (attacking <-)" : "centering area (either end)";
         String[] names = {"penalty area", "long-shot area", "wing", centering, "centre area", "thirds"};
@@ -198,7 +199,11 @@ public final class PitchPainter {
         g.fillRect(x - 4, y - 4, width + box + 16, line * names.length + 8);
         for (int i = 0; i < names.length; i++) {
             int yy = y + i * line;
-            g.setColor(new Color(colors[i].getRed(), colors[i].getGreen(), colors[i].getBlue(), 200));
+            // The tint over grass, as on the pitch: a translucent red on green reads olive there,
+            // and the swatch must read the same. The thirds are dashed lines, drawn as they are.
+            g.setColor(Palette.GRASS);
+            g.fillRect(x, yy + 2, box, box);
+            g.setColor(i == names.length - 1 ? opaque(colors[i]) : colors[i]);
             g.fillRect(x, yy + 2, box, box);
             g.setColor(Palette.TEXT);
             g.drawString(names[i], x + box + 6, yy + fm.getAscent());
