@@ -316,6 +316,7 @@ public final class FramePainter {
         g.fillRect(0, 0, v.width(), top);
         String score = info.home().name() + "  " + f.homeGoals + " - " + f.awayGoals + "  " + info.away().name();
         String clock = Clock.format(f.time) + "  " + Clock.period(info, f.time);
+        String shortClock = Clock.format(f.time);
         // The three parts side by side with room between them: a narrow window gets a smaller
         // font, and if even the smallest does not fit, no status (the window's own bar has it).
         Font font = new Font(Font.SANS_SERIF, Font.BOLD, Math.max(11, top - 10));
@@ -333,15 +334,30 @@ public final class FramePainter {
                 break;
             }
         }
+        // Smaller still (a render of 200 x 150): the clock without its period beside the score,
+        // down to 7 px, so that it does not run over the score.
+        for (int size = font.getSize(); size >= 7; size--) {
+            FontMetrics m = g.getFontMetrics(font.deriveFont((float) size));
+            if (m.stringWidth(clock) + m.stringWidth(score) + 26 <= v.width()) {
+                break;
+            }
+            clock = shortClock;
+            font = font.deriveFont((float) size);
+        }
         g.setFont(font);
         FontMetrics fm = g.getFontMetrics();
         int base = (top + fm.getAscent() - fm.getDescent()) / 2;
         int x = 8;
         x = text(g, info.home().name(), x, base, Palette.HOME);
         x = text(g, "  " + f.homeGoals + " - " + f.awayGoals + "  ", x, base, Palette.TEXT);
-        text(g, info.away().name(), x, base, Palette.AWAY);
+        int scoreEnd = text(g, info.away().name(), x, base, Palette.AWAY);
         g.setColor(Palette.TEXT);
-        g.drawString(clock, (v.width() - fm.stringWidth(clock)) / 2, base);
+        // Centred where there is room; else at the right, clear of the score.
+        int cx = (v.width() - fm.stringWidth(clock)) / 2;
+        if (cx < scoreEnd + 6) {
+            cx = Math.max(scoreEnd + 6, v.width() - fm.stringWidth(clock) - 6);
+        }
+        g.drawString(clock, cx, base);
         if (withStatus) {
             g.setFont(font.deriveFont(Font.PLAIN));
             FontMetrics sm = g.getFontMetrics();
