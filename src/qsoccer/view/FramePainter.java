@@ -64,7 +64,8 @@ public final class FramePainter {
         g.fillRect(0, 0, width, height);
         boolean selected = o.selected() >= 0 && o.selected() < Match.PLAYERS;
         // With a player inspected, his own frame's zones: the encoder's view of the pitch for him.
-        PitchPainter.paint(g, v, o.zones(), selected ? MatchInfo.side(o.selected()).attackSign() : 0);
+        int attackSign = selected ? MatchInfo.side(o.selected()).attackSign() : 0;
+        PitchPainter.paint(g, v, o.zones(), attackSign);
         if (selected) {
             sensors(g, v, info, f, o.selected(), false);
         }
@@ -77,7 +78,7 @@ public final class FramePainter {
             sensors(g, v, info, f, o.selected(), true);
         }
         if (o.zones()) {
-            PitchPainter.legend(g, v, selected ? MatchInfo.side(o.selected()).attackSign() : 0);
+            PitchPainter.legend(g, v, attackSign);
         }
         strip(g, v, f);
         scoreboard(g, v, info, f, o.status());
@@ -316,7 +317,6 @@ public final class FramePainter {
         g.fillRect(0, 0, v.width(), top);
         String score = info.home().name() + "  " + f.homeGoals + " - " + f.awayGoals + "  " + info.away().name();
         String clock = Clock.format(f.time) + "  " + Clock.period(info, f.time);
-        String shortClock = Clock.format(f.time);
         // The three parts side by side with room between them: a narrow window gets a smaller
         // font, and if even the smallest does not fit, no status (the window's own bar has it).
         Font font = new Font(Font.SANS_SERIF, Font.BOLD, Math.max(11, top - 10));
@@ -341,7 +341,7 @@ public final class FramePainter {
             if (m.stringWidth(clock) + m.stringWidth(score) + 26 <= v.width()) {
                 break;
             }
-            clock = shortClock;
+            clock = Clock.format(f.time);
             font = font.deriveFont((float) size);
         }
         g.setFont(font);

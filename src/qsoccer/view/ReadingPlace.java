@@ -39,30 +39,24 @@ final class ReadingPlace {
     static Place of(JEditorPane pane, double top) {
         int heading = headingAt(pane, top);
         double at = heading < 0 ? 0 : headingY(pane, text(pane), heading);
-        int[] line = new int[0];
-        double belowLine = 0;
-        try {
-            int pos = pane.viewToModel2D(new Point2D.Double(1, top));
-            Element e = pane.getDocument().getDefaultRootElement();
-            int depth = 0;
-            int[] path = new int[16];
-            while (!e.isLeaf() && depth < path.length) {
-                int k = e.getElementIndex(pos);
-                if (k < 0) {
-                    break;
-                }
-                path[depth++] = k;
-                e = e.getElement(k);
+        // The element at the top of the view, as child indices from the root.
+        int pos = pane.viewToModel2D(new Point2D.Double(1, top));
+        Element e = pane.getDocument().getDefaultRootElement();
+        int depth = 0;
+        int[] path = new int[16];
+        while (!e.isLeaf() && depth < path.length) {
+            int k = e.getElementIndex(pos);
+            if (k < 0) {
+                break;
             }
-            Rectangle2D r = pane.modelToView2D(e.getStartOffset());
-            if (r != null && depth > 0) {
-                line = Arrays.copyOf(path, depth);
-                belowLine = top - r.getY();
-            }
-        } catch (BadLocationException e) {
-            // Not laid out: the heading alone.
+            path[depth++] = k;
+            e = e.getElement(k);
         }
-        return new Place(heading, top - at, top, line, belowLine);
+        double y = yOf(pane, e.getStartOffset());
+        if (Double.isNaN(y) || depth == 0) {
+            return new Place(heading, top - at, top); // not laid out: the heading alone
+        }
+        return new Place(heading, top - at, top, Arrays.copyOf(path, depth), top - y);
     }
 
     /** Where the view's top goes in the pane's new page to show the same place. */
@@ -106,15 +100,7 @@ final class ReadingPlace {
             }
             e = e.getElement(k);
         }
-        if (!e.isLeaf()) {
-            return Double.NaN;
-        }
-        try {
-            Rectangle2D r = pane.modelToView2D(e.getStartOffset());
-            return r == null ? Double.NaN : r.getY();
-        } catch (BadLocationException ex) {
-            return Double.NaN;
-        }
+        return e.isLeaf() ? yOf(pane, e.getStartOffset()) : Double.NaN;
     }
 
     private static String text(JEditorPane pane) {
@@ -130,11 +116,13 @@ final class ReadingPlace {
     // not laid out yet.
     private static double headingY(JEditorPane pane, String text, int h) {
         int at = text.indexOf(HEADINGS[h]);
-        if (at < 0) {
-            return Double.NaN;
-        }
+        return at < 0 ? Double.NaN : yOf(pane, at);
+    }
+
+    // The top of the line holding this document offset, or NaN when the pane is not laid out.
+    private static double yOf(JEditorPane pane, int offset) {
         try {
-            Rectangle2D r = pane.modelToView2D(at);
+            Rectangle2D r = pane.modelToView2D(offset);
             return r == null ? Double.NaN : r.getY();
         } catch (BadLocationException e) {
             return Double.NaN;
