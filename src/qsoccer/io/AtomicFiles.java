@@ -55,6 +55,10 @@ public final class AtomicFiles {
                     || (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs))) {
                 // Appending, never truncating or creating: /dev/stdout opened again must not
                 // cut a file the shell opened for >>, and nothing is made under /dev.
+                if (!Files.exists(abs)) {
+                    throw new BadInputException("cannot write " + target
+                            + ": no such device or file (nothing new is made under /dev or /proc)");
+                }
                 try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(abs,
                         java.nio.file.StandardOpenOption.WRITE, java.nio.file.StandardOpenOption.APPEND), 1 << 16)) {
                     body.write(out);

@@ -18,6 +18,7 @@ public final class HelpText {
             "Z              zones of the 35-input encoder",
             "H              this help",
             "O              open another replay",
+            "Q / Ctrl+W     close the window",
             "Click          inspect a player (Esc: none);",
             "               again on a crowd: the next one",
             "",

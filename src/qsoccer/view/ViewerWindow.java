@@ -280,6 +280,9 @@ public final class ViewerWindow {
         key(in, am, "zones", playback::toggleZones, "typed z", "typed Z");
         key(in, am, "help", playback::toggleHelp, "typed h", "typed H", "typed ?");
         key(in, am, "open", this::openFile, "typed o", "typed O");
+        // As the title bar's close button: the window listener stops the timer and the source.
+        key(in, am, "close", () -> frame.dispatchEvent(new WindowEvent(frame, WindowEvent.WINDOW_CLOSING)),
+                "ctrl pressed W", "meta pressed W", "typed q", "typed Q");
     }
 
     private void key(InputMap in, ActionMap am, String name, Runnable r, String... strokes) {

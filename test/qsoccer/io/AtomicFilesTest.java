@@ -119,6 +119,15 @@ class AtomicFilesTest {
     }
 
     @Test
+    void nothingNewIsMadeUnderDevOrProc() {
+        assumeTrue(Files.isDirectory(Path.of("/proc/self")), "no /proc here");
+        BadInputException e = assertThrows(BadInputException.class,
+                () -> AtomicFiles.writeText(Path.of("/proc/self/qsoccer-nothing.png"), w -> w.append("x")));
+        assertEquals("cannot write /proc/self/qsoccer-nothing.png: no such device or file (nothing new is made"
+                + " under /dev or /proc)", e.getMessage());
+    }
+
+    @Test
     void aTargetIsCheckedForWritingBeforeAnyWork() throws IOException {
         Path file = Files.writeString(tmp.resolve("plain.txt"), "x\n");
         // Missing folders are fine (they are made when written), and nothing is made by the check.

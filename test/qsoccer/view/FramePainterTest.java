@@ -140,7 +140,7 @@ class FramePainterTest {
     @Test
     void helpListsTheKeys() {
         String all = String.join("\n", HelpText.LINES);
-        for (String k : List.of("Space", "Right / Left", "+ / -", "Home / End", "Z ", "H ")) {
+        for (String k : List.of("Space", "Right / Left", "+ / -", "Home / End", "Z ", "H ", "Q / Ctrl+W")) {
             assertTrue(all.contains(k), k);
         }
     }

@@ -102,8 +102,10 @@ class ViewerSmokeTest {
         click(pitch, (int) Math.round(at[0]), (int) Math.round(at[1]));
         int sel = onEdt(p::selected);
         assertTrue(sel >= 0, "a player is selected");
+        // The inspector follows on the window's next timer tick.
+        String name = replay.info().player(sel).name();
+        waitFor(() -> onEdt(w::inspectorHtml).contains(name));
         String html = onEdt(w::inspectorHtml);
-        assertTrue(html.contains(replay.info().player(sel).name()), html);
         assertTrue(html.contains("Inputs"), html);
         press(pitch, KeyEvent.VK_ESCAPE, KeyEvent.CHAR_UNDEFINED, 0);
         assertEquals(-1, onEdt(p::selected));
@@ -132,11 +134,9 @@ class ViewerSmokeTest {
             ImageIO.write(img, "png", Path.of(shot).toFile());
         }
 
-        onEdt(() -> {
-            w.dispose();
-            return null;
-        });
-        assertTrue(closed.await(5, TimeUnit.SECONDS), "closing runs the close hooks");
+        press(pitch, KeyEvent.VK_W, KeyEvent.CHAR_UNDEFINED, InputEvent.CTRL_DOWN_MASK);
+        assertTrue(closed.await(5, TimeUnit.SECONDS), "Ctrl+W closes the window and runs the close hooks");
+        assertFalse(onEdt(() -> w.frame().isDisplayable()));
     }
 
     @Test
@@ -153,10 +153,10 @@ class ViewerSmokeTest {
         CountDownLatch closed = new CountDownLatch(1);
         onEdt(() -> {
             w.onClose(closed::countDown);
-            w.dispose();
             return null;
         });
-        assertTrue(closed.await(5, TimeUnit.SECONDS));
+        type(w.pitch(), 'q');
+        assertTrue(closed.await(5, TimeUnit.SECONDS), "Q closes the window");
         // Closing the window stopped the match thread.
         double t = live.lastTime();
         Thread.sleep(200);
