@@ -49,10 +49,25 @@ final class BenchCommand implements Command {
         } catch (IOException e) {
             throw new BadInputException("cannot create a temporary folder: " + e.getMessage());
         }
-        new Benchmarks(repeats, (k, v) -> {
-            out.println(k + "=" + v);
-            out.flush();
-        }).run(scratch);
+        try {
+            new Benchmarks(repeats, (k, v) -> {
+                out.println(k + "=" + v);
+                out.flush();
+            }).run(scratch);
+        } finally {
+            deleteTree(scratch);
+        }
         return 0;
+    }
+
+    // The replay and the experiment written to measure them are of no use afterwards.
+    private static void deleteTree(Path root) {
+        try (var paths = Files.walk(root)) {
+            for (Path p : paths.sorted(java.util.Comparator.reverseOrder()).toList()) {
+                Files.deleteIfExists(p);
+            }
+        } catch (IOException | java.io.UncheckedIOException e) {
+            // Left in the temporary folder, which the system clears.
+        }
     }
 }

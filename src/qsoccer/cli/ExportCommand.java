@@ -42,7 +42,7 @@ final class ExportCommand implements Command {
             throw new BadInputException("--csv F.csv is required");
         }
         if (!o.positional().isEmpty()) {
-            Options.notSameFile("csv", csv, "the replay being read", Path.of(o.positional().get(0)));
+            Options.notSameFile("csv", csv, "the replay being read", Options.path("the replay", o.positional().get(0)));
         }
         Replay r = ReplayFiles.positional(o, name());
         Options.writing("csv", () -> CsvExport.write(r, csv));

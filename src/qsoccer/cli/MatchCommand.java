@@ -63,13 +63,13 @@ final class MatchCommand implements Command {
         Path replay = o.outputFile("replay");
         Options.notSameFile("replay", replay, "the --trace file", trace);
         for (String sheet : new String[] {"home-sheet", "away-sheet"}) {
-            Path in = o.has(sheet) && !o.string(sheet, "").isBlank() ? Path.of(o.string(sheet, "")) : null;
+            Path in = o.has(sheet) && !o.string(sheet, "").isBlank() ? Options.path("--" + sheet, o.string(sheet, "")) : null;
             Options.notSameFile("trace", trace, "the --" + sheet + " file", in);
             Options.notSameFile("replay", replay, "the --" + sheet + " file", in);
         }
         for (String side : new String[] {"home", "away"}) {
             String word = o.string(side, "rule");
-            Path model = word.equals("rule") || word.equals("random") || word.isBlank() ? null : Path.of(word);
+            Path model = word.equals("rule") || word.equals("random") || word.isBlank() ? null : Options.path("--" + side, word);
             Options.notInside("trace", trace, "the --" + side + " model folder", model);
             Options.notInside("replay", replay, "the --" + side + " model folder", model);
         }

@@ -134,13 +134,26 @@ final class Options {
         return d;
     }
 
+    /**
+     * A path the user typed, for the option or argument {@code what} (say {@code "--out"}): text
+     * this system cannot name a file by (a NUL, or characters outside its file-name encoding, such
+     * as an accented letter under {@code LC_ALL=C}) is the user's error, not an internal one.
+     */
+    static Path path(String what, String text) {
+        try {
+            return Path.of(text);
+        } catch (java.nio.file.InvalidPathException e) {
+            throw new BadInputException(what + ": not a usable file name here: \"" + text + "\" (" + e.getReason() + ")");
+        }
+    }
+
     /** A folder path (it need not exist yet); an empty one is refused rather than taken for the current folder. */
     Path folder(String name, String dflt) {
         String v = values.getOrDefault(name, dflt);
         if (v.isBlank()) {
             throw new BadInputException("--" + name + ": empty folder name");
         }
-        return Path.of(v);
+        return path("--" + name, v);
     }
 
     /**
@@ -168,7 +181,7 @@ final class Options {
         if (v.isBlank()) {
             throw new BadInputException("--" + name + ": empty file name");
         }
-        Path p = Path.of(v);
+        Path p = path("--" + name, v);
         if (Files.isDirectory(p)) {
             throw new BadInputException("--" + name + ": " + v + " is a folder, expected a file");
         }

@@ -68,7 +68,7 @@ final class RenderCommand implements Command {
         } catch (NumberFormatException e) {
             throw new BadInputException("--at: expected seconds, got \"" + atText + "\"");
         }
-        Options.notSameFile("out", png, "the replay being read", Path.of(o.positional().get(0)));
+        Options.notSameFile("out", png, "the replay being read", Options.path("the replay", o.positional().get(0)));
         Replay r = ReplayFiles.positional(o, name());
         if (!(at >= r.firstTime() && at <= r.lastTime())) {
             throw new BadInputException(String.format(Locale.ROOT, "--at: %s s is outside the match (%.1f to %.1f s)",

@@ -15,7 +15,7 @@ final class ReplayFiles {
     /** Loads the single positional {@code F.qsr} of a command. */
     static Replay positional(Options o, String command) {
         requireOne(o, command);
-        return ReplayReader.read(Path.of(o.positional().get(0)));
+        return ReplayReader.read(Options.path("the replay", o.positional().get(0)));
     }
 
     /** Refuses a command line without exactly one positional replay file, before other checks. */

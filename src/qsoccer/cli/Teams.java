@@ -20,7 +20,7 @@ final class Teams {
         if (!o.has(option)) {
             return home ? TeamSheet.defaultHome() : TeamSheet.defaultAway();
         }
-        return TeamSheet.load(Path.of(o.string(option, "")));
+        return TeamSheet.load(Options.path("--" + option, o.string(option, "")));
     }
 
     /**
@@ -32,7 +32,7 @@ final class Teams {
             fillWord(all, first, sheet, word);
             return;
         }
-        Path dir = word.isBlank() ? null : Path.of(word);
+        Path dir = word.isBlank() ? null : Options.path("--" + option, word);
         if (dir == null || !Files.isDirectory(dir)) {
             throw new BadInputException("--" + option + ": expected rule, random or a model folder, got \"" + word + "\"");
         }

@@ -39,7 +39,7 @@ final class ViewCommand implements Command {
         Replay r = ReplayFiles.positional(o, name());
         Viewer.requireDisplay();
         Main.oneLineForWindowErrors(name(), err);
-        Viewer.showAndWait(r, "qsoccer - " + Path.of(o.positional().get(0)).getFileName());
+        Viewer.showAndWait(r, "qsoccer - " + Options.path("the replay", o.positional().get(0)).getFileName());
         return 0;
     }
 }

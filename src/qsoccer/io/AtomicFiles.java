@@ -51,8 +51,7 @@ public final class AtomicFiles {
             // A device, a pipe or a process's stream (/dev/stdout, /dev/fd/N, a FIFO, a shell's
             // >(...)): written straight through, as the system resolves it; a rename would put a
             // plain file in its place, or replace the file a shell's >> appends to.
-            if (abs.startsWith("/dev") || abs.startsWith("/proc")
-                    || (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs))) {
+            if (straightThrough(abs)) {
                 // Appending, never truncating or creating: /dev/stdout opened again must not
                 // cut a file the shell opened for >>, and nothing is made under /dev.
                 if (!Files.exists(abs)) {
@@ -78,7 +77,7 @@ public final class AtomicFiles {
             if (dir != null) {
                 Files.createDirectories(dir);
             }
-            tmp = Files.createTempFile(dir, "." + abs.getFileName(), ".tmp");
+            tmp = Files.createTempFile(dir, tempPrefix(abs), ".tmp");
             // Temp files are owner-only; the finished file should read like any other (rw-r--r--).
             try {
                 Files.setPosixFilePermissions(tmp, PosixFilePermissions.fromString("rw-r--r--"));
@@ -110,6 +109,48 @@ public final class AtomicFiles {
     }
 
     /**
+     * Whether a target is written in place: a device, a pipe or a process's stream. That is
+     * anything under /proc; an existing path that is neither a plain file nor a folder; and under
+     * /dev a link (/dev/stdout, /dev/fd/N, whose file may be one a shell opened for >>) or a
+     * name straight in /dev. A plain file in a folder below /dev (a memory file system such as
+     * /dev/shm) is written like any other.
+     */
+    private static boolean straightThrough(Path abs) {
+        if (abs.startsWith("/proc")) {
+            return true;
+        }
+        if (Files.exists(abs) && !Files.isRegularFile(abs) && !Files.isDirectory(abs)) {
+            return true;
+        }
+        if (!abs.startsWith("/dev")) {
+            return false;
+        }
+        Path dev = Path.of("/dev");
+        if (abs.equals(dev) || abs.getParent().equals(dev) || Files.isSymbolicLink(abs)) {
+            return true;
+        }
+        // A link among the folders on the way (/dev/fd is one to /proc/self/fd) leads to a
+        // process's files too.
+        for (Path p = abs.getParent(); !p.equals(dev); p = p.getParent()) {
+            if (Files.isSymbolicLink(p)) {
+                return true;
+            }
+        }
+        return false;
+    }
+
+    /**
+     * The temporary file's prefix: hidden, and named after the target so a user who finds one
+     * left by a crash knows what it was, but cut to 40 characters, so that a target whose name
+     * is near the system's 255-byte limit still gets a temporary name within it.
+     */
+    private static String tempPrefix(Path abs) {
+        String name = abs.getFileName().toString();
+        int cut = name.offsetByCodePoints(0, Math.min(40, name.codePointCount(0, name.length())));
+        return "." + name.substring(0, cut);
+    }
+
+    /**
      * Refuses at once, before any long work, a target that {@link #writeBytes} would only fail on
      * at the end: the nearest folder of it that exists must be a folder this process may write
      * in (the missing folders below it are made when the file is written). Devices and pipes,
@@ -118,8 +159,7 @@ public final class AtomicFiles {
     public static void checkWritable(Path target) {
         Path abs = target.toAbsolutePath();
         boolean exists = Files.exists(abs);
-        if (abs.startsWith("/dev") || abs.startsWith("/proc")
-                || (exists && !Files.isRegularFile(abs) && !Files.isDirectory(abs))) {
+        if (straightThrough(abs)) {
             return;
         }
         if (exists) {

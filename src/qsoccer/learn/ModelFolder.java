@@ -110,6 +110,8 @@ public final class ModelFolder {
         List<String> lines;
         try {
             lines = Files.readAllLines(journal, StandardCharsets.UTF_8);
+        } catch (java.nio.file.NoSuchFileException e) {
+            return; // finished meanwhile by the process that saved
         } catch (IOException e) {
             throw new BadInputException("cannot read " + journal + ": " + AtomicFiles.describe(e));
         }
@@ -129,9 +131,11 @@ public final class ModelFolder {
                 if (line.startsWith("put ")) {
                     String name = line.substring(4);
                     Path from = dir.resolve("." + name + NEW);
-                    if (Files.exists(from)) {
+                    try {
                         Files.move(from, dir.resolve(name), StandardCopyOption.ATOMIC_MOVE,
                                 StandardCopyOption.REPLACE_EXISTING);
+                    } catch (java.nio.file.NoSuchFileException e) {
+                        // Moved already: by an earlier run of this, or by another process's.
                     }
                 } else {
                     Files.deleteIfExists(dir.resolve(line.substring(7)));
@@ -279,9 +283,67 @@ public final class ModelFolder {
         }
     }
 
-    /** Reads a model saved by {@link #save} for a team of this sheet; every problem is one line. */
+    /**
+     * Reads a model saved by {@link #save} for a team of this sheet; every problem is one line.
+     * Another process may be saving into the folder meanwhile (a train beside a match that plays
+     * its model): a read that saw a journal or the manifest change under it is read again, so
+     * the team is one whole model, never a mix of two.
+     */
     public static LearningTeam load(Path dir, TeamSheet sheet) {
-        recover(dir);
+        for (int attempt = 1; ; attempt++) {
+            recover(dir);
+            byte[] before = manifestBytes(dir);
+            LearningTeam team;
+            try {
+                team = read(dir, sheet);
+            } catch (BadInputException e) {
+                if (attempt < LOAD_ATTEMPTS && changedSince(dir, before)) {
+                    pause(attempt);
+                    continue;
+                }
+                throw e;
+            }
+            if (!changedSince(dir, before)) {
+                return team;
+            }
+            if (attempt == LOAD_ATTEMPTS) {
+                throw new BadInputException("model folder " + dir + " kept changing while it was read (a save under"
+                        + " way?); try again when it ends");
+            }
+            pause(attempt);
+        }
+    }
+
+    // Gives a save under way time to end: 2, 4, 8 ... ms, at most 100 (about 1.5 s in all).
+    private static void pause(int attempt) {
+        try {
+            Thread.sleep(Math.min(100, 1L << attempt));
+        } catch (InterruptedException e) {
+            Thread.currentThread().interrupt();
+            throw new BadInputException("interrupted while reading a model folder");
+        }
+    }
+
+    /** Reads of a folder that changed under them before a load gives up. */
+    private static final int LOAD_ATTEMPTS = 20;
+
+    private static byte[] manifestBytes(Path dir) {
+        try {
+            return Files.readAllBytes(dir.resolve(MANIFEST));
+        } catch (IOException e) {
+            return null;
+        }
+    }
+
+    // A save's journal is written before its first move and deleted after its last, and a save
+    // writes a manifest that differs from the one it replaces: a train or an experiment block
+    // saves once its matches are added to matches_trained. Two saves during one read that put
+    // back the very manifest read first would go unseen; no command saves so.
+    private static boolean changedSince(Path dir, byte[] manifest) {
+        return Files.exists(dir.resolve(JOURNAL)) || !java.util.Arrays.equals(manifest, manifestBytes(dir));
+    }
+
+    private static LearningTeam read(Path dir, TeamSheet sheet) {
         if (Files.isRegularFile(dir)) {
             throw new BadInputException(dir + " is a file, not a model folder");
         }

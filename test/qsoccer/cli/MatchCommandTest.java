@@ -47,6 +47,19 @@ class MatchCommandTest {
     }
 
     @Test
+    void aPathTheSystemCannotNameIsTheUsersError() {
+        // A NUL byte names no file on any system; an accented name under LC_ALL=C fails the same way.
+        for (String[] args : new String[][] {
+            {"match", "--trace", "a\0b.csv"}, {"match", "--home", "m\0"}, {"match", "--away-sheet", "s\0.csv"},
+            {"view", "r\0.qsr"}, {"export", "r\0.qsr", "--csv", "x.csv"}, {"experiment", "--out", "o\0"}}) {
+            CliRunner r = CliRunner.run(args);
+            assertEquals(2, r.code, String.join(" ", args) + ": " + r.err);
+            assertEquals(1, r.err.lines().count(), r.err);
+            assertTrue(r.err.contains("not a usable file name here"), r.err);
+        }
+    }
+
+    @Test
     void refusesToWriteIntoTheModelFolderItPlays() throws IOException {
         Path model = Files.createDirectories(tmp.resolve("m"));
         Files.writeString(model.resolve("manifest.properties"), "keep me");

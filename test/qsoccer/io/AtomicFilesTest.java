@@ -128,6 +128,32 @@ class AtomicFilesTest {
     }
 
     @Test
+    void aPlainFileInAFolderBelowDevIsReplacedNotAppendedTo() throws IOException {
+        Path shm = Path.of("/dev/shm");
+        assumeTrue(Files.isDirectory(shm) && Files.isWritable(shm), "no writable /dev/shm here");
+        Path f = shm.resolve("qsoccer-test-" + ProcessHandle.current().pid() + "/a.txt");
+        try {
+            AtomicFiles.checkWritable(f);
+            AtomicFiles.writeText(f, w -> w.append("one\n"));
+            AtomicFiles.writeText(f, w -> w.append("two\n"));
+            assertEquals("two\n", Files.readString(f));
+        } finally {
+            Files.deleteIfExists(f);
+            Files.deleteIfExists(f.getParent());
+        }
+    }
+
+    @Test
+    void aNameNearTheSystemsLimitStillGetsATemporaryFile() throws IOException {
+        Path f = tmp.resolve("n".repeat(250) + ".csv");
+        AtomicFiles.writeText(f, w -> w.append("long\n"));
+        assertEquals("long\n", Files.readString(f));
+        try (var entries = Files.list(tmp)) {
+            assertEquals(1, entries.count(), "no temporary file left");
+        }
+    }
+
+    @Test
     void aTargetIsCheckedForWritingBeforeAnyWork() throws IOException {
         Path file = Files.writeString(tmp.resolve("plain.txt"), "x\n");
         // Missing folders are fine (they are made when written), and nothing is made by the check.

@@ -22,8 +22,12 @@ class ModelFolderTest {
     Path tmp;
 
     private static LearningTeam team(Variant v, long seed) {
+        return team(v, seed, 50);
+    }
+
+    private static LearningTeam team(Variant v, long seed, int perLearner) {
         LearningTeam t = new LearningTeam(v, TeamSheet.defaultHome(), seed);
-        Teams.fillRandomly(t, new SplittableRandom(seed), 50);
+        Teams.fillRandomly(t, new SplittableRandom(seed), perLearner);
         t.afterMatch();
         return t;
     }
@@ -78,6 +82,62 @@ class ModelFolderTest {
         Files.writeString(dir.resolve(ModelFolder.JOURNAL), journal);
         LearningTeam back = ModelFolder.load(dir, TeamSheet.defaultHome());
         assertEquals(b.knowledge(), back.knowledge());
+        assertNoSaveLeftovers(dir);
+    }
+
+    /** Each learner's number of data: a model's fingerprint, to tell a whole model from a mix of two. */
+    private static java.util.List<Integer> sizes(LearningTeam t) {
+        return t.learners().stream().map(l -> l.table.size()).toList();
+    }
+
+    @Test
+    void aLoadWhileAnotherProcessSavesGetsOneWholeModelAndTheSaveGoesThrough() throws Exception {
+        // A match or an evaluate reading a model while a train saves into it (two processes in
+        // real use; two threads here, which share no lock either).
+        Path dir = tmp.resolve("m");
+        LearningTeam a = team(Variant.PROPOSED, 3);
+        LearningTeam b = team(Variant.PROPOSED, 5, 80);
+        ModelFolder.save(a, dir);
+        java.util.Set<java.util.List<Integer>> whole = java.util.Set.of(sizes(a), sizes(b));
+        assertEquals(2, whole.size(), "the two models differ");
+        java.util.concurrent.atomic.AtomicBoolean done = new java.util.concurrent.atomic.AtomicBoolean();
+        java.util.concurrent.atomic.AtomicBoolean stop = new java.util.concurrent.atomic.AtomicBoolean();
+        java.util.concurrent.CompletableFuture<Integer> saver = java.util.concurrent.CompletableFuture.supplyAsync(() -> {
+            int saves = 0;
+            try {
+                long end = System.nanoTime() + 1_500_000_000L;
+                while (System.nanoTime() < end && !stop.get()) {
+                    // As in real use, every save's manifest differs from the last (a train adds
+                    // matches): the two models alternate, their manifests never repeat.
+                    LearningTeam t = saves % 2 == 0 ? b : a;
+                    t.setMatchesTrained(saves + 1);
+                    ModelFolder.save(t, dir);
+                    saves++;
+                    // A little time between saves, in which a load can finish (a train saves once).
+                    java.util.concurrent.locks.LockSupport.parkNanos(30_000_000);
+                }
+            } finally {
+                done.set(true);
+            }
+            return saves;
+        });
+        int loads = 0;
+        try {
+            while (!done.get()) {
+                LearningTeam back = ModelFolder.load(dir, TeamSheet.defaultHome());
+                assertTrue(whole.contains(sizes(back)), "a mix of two models: " + sizes(back));
+                loads++;
+            }
+        } finally {
+            stop.set(true);
+            try {
+                saver.join();
+            } catch (java.util.concurrent.CompletionException ignored) {
+                // Reported by the assertion below.
+            }
+        }
+        assertTrue(saver.get() > 2, "the saves went through");
+        assertTrue(loads > 0, "loads ran beside them");
         assertNoSaveLeftovers(dir);
     }
 
