@@ -1,6 +1,7 @@
 package qsoccer.cli;
 
 import java.io.PrintStream;
+import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
 import java.util.LinkedHashSet;
@@ -87,6 +88,13 @@ final class ExperimentCommand implements Command {
         int threads = (int) o.integer("threads", Runtime.getRuntime().availableProcessors(), 1, 1024);
         Path dir = o.folder("out", "results");
         Progress progress = new Progress(err, o.flag("quiet"));
+        // Written after the last match: a folder in their place is refused before the first (a
+        // --out that is a file the runner refuses in words of its own).
+        if (Files.isDirectory(dir)) {
+            for (String f : new String[] {"learning-curve.png", "goal-difference.png", "knowledge.png", "summary.md"}) {
+                ExperimentRunner.requireWritableFile(dir.resolve(f));
+            }
+        }
         ExperimentRunner runner = new ExperimentRunner(c, dir, threads, progress::show, Recorder::record);
         List<ResultRow> rows = runner.run();
         progress.done();

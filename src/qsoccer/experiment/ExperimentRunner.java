@@ -89,6 +89,7 @@ public final class ExperimentRunner {
     }
 
     private List<ResultRow> runLocked() {
+        checkOutputs();
         rows.addAll(readExistingRows());
         List<Job> jobs = new ArrayList<>();
         for (int s = 0; s < config.seeds(); s++) {
@@ -155,6 +156,45 @@ public final class ExperimentRunner {
         }
     }
 
+    /**
+     * Refuses now, before any match, an output the run would fail on at its end: a folder where
+     * {@code results.csv} or a replay goes, a model folder that is a file or cannot be written.
+     * A new folder passes these at once; a resumed one may have been changed by hand.
+     */
+    private void checkOutputs() {
+        requireWritableFile(out.resolve(RESULTS));
+        for (Variant v : config.variants()) {
+            for (int s = 0; s < config.seeds(); s++) {
+                requireWritableFolder(stateDir(v.name(), s));
+            }
+            if (keeper != null) {
+                requireWritableFile(out.resolve(REPLAYS).resolve(v.name() + ".qsr"));
+            }
+        }
+    }
+
+    /** A file the run will write: not a folder, and in a folder that can be written. */
+    public static void requireWritableFile(Path f) {
+        if (Files.isDirectory(f)) {
+            throw new BadInputException("--out: " + f + " is a folder, expected a file");
+        }
+        try {
+            AtomicFiles.checkWritable(f);
+        } catch (BadInputException e) {
+            throw new BadInputException("--out: " + e.getMessage());
+        }
+    }
+
+    private static void requireWritableFolder(Path d) {
+        if (Files.exists(d) && !Files.isDirectory(d)) {
+            throw new BadInputException("--out: " + d + " is a file, expected a folder");
+        }
+        if (Files.isDirectory(d) && !Files.isWritable(d)) {
+            throw new BadInputException("--out: cannot write in " + d + ": permission denied");
+        }
+        requireWritableFile(d.resolve(ModelFolder.MANIFEST));
+    }
+
     private List<ResultRow> readExistingRows() {
         Path f = out.resolve(RESULTS);
         List<ResultRow> r = new ArrayList<>();
@@ -167,15 +207,22 @@ public final class ExperimentRunner {
                 // Written atomically but not synced: after a power cut it can be empty. No rows yet.
                 return r;
             }
-            if (!lines.get(0).equals(ResultRow.HEADER)) {
+            // An editor's byte-order mark and blank lines say nothing; the file is rewritten without.
+            String header = lines.get(0).startsWith("\uFEFF") ? lines.get(0).substring(1) : lines.get(0);
+            if (!header.equals(ResultRow.HEADER)) {
                 throw new BadInputException(f + ":1: not the results header; delete the folder to start again");
             }
             Set<String> seen = new HashSet<>();
             for (int i = 1; i < lines.size(); i++) {
+                if (lines.get(i).isBlank()) {
+                    continue;
+                }
                 ResultRow row = ResultRow.parse(lines.get(i));
-                if (row == null || !belongs(row)) {
-                    throw new BadInputException(f + ":" + (i + 1) + ": not a results row of this experiment;"
-                            + " delete the folder to start again");
+                String why = row == null ? "not a results row (" + ResultRow.HEADER.split(",").length + " columns as in"
+                        + " the header)" : whyNotOurs(row);
+                if (why != null) {
+                    throw new BadInputException(f + ":" + (i + 1) + ": not a results row of this experiment: " + why
+                            + "; mend or delete the line (the run plays it again), or delete the folder to start again");
                 }
                 if (!seen.add(row.variant() + "," + row.seed() + "," + row.block())) {
                     throw new BadInputException(f + ":" + (i + 1) + ": a second row for " + row.variant() + " seed "
@@ -190,24 +237,43 @@ public final class ExperimentRunner {
     }
 
     /**
-     * Whether a row read back names a team, seed and block this experiment has, with figures it
-     * could have written: counts not negative, as many evaluation matches as it plays, the
-     * training matches of its block, and MAE and agreement empty or between 0 and 1.
+     * Why a row read back cannot be one this experiment wrote, or null if it can: it must name a
+     * team, seed and block the experiment has, with figures it could have written (counts not
+     * negative, as many evaluation matches as it plays, the training matches of its block, and an
+     * MAE and agreement between 0 and 1 for a team with a network, none for the others).
      */
-    private boolean belongs(ResultRow row) {
+    private String whyNotOurs(ResultRow row) {
         boolean reference = Lineups.isWord(row.variant());
-        boolean variant = config.variants().stream().anyMatch(v -> v.name().equals(row.variant()));
-        if (row.seed() < 1 || row.seed() > config.seeds()) {
-            return false;
+        Variant variant = config.variants().stream().filter(v -> v.name().equals(row.variant())).findFirst()
+                .orElse(null);
+        if (!reference && variant == null) {
+            return "no team " + row.variant() + " in it";
         }
-        boolean place = reference ? row.block() == 0 : variant && row.block() >= 1 && row.block() <= config.blocks();
-        return place
-                && row.wins() >= 0 && row.draws() >= 0 && row.losses() >= 0
-                && row.matches() == config.evalMatches()
-                && row.goalsFor() >= 0 && row.goalsAgainst() >= 0
-                && row.knowledge() >= 0 && row.trainingSet() >= 0
-                && row.trainingMatches() == (long) row.block() * config.trainPerBlock()
-                && share(row.mae()) && share(row.agreement());
+        if (row.seed() < 1 || row.seed() > config.seeds()) {
+            return "seed " + row.seed() + " is not one of its 1 to " + config.seeds();
+        }
+        if (reference ? row.block() != 0 : row.block() < 1 || row.block() > config.blocks()) {
+            return "block " + row.block() + (reference ? ", where a reference team has block 0"
+                    : " is not one of its 1 to " + config.blocks());
+        }
+        if (row.wins() < 0 || row.draws() < 0 || row.losses() < 0 || row.goalsFor() < 0 || row.goalsAgainst() < 0
+                || row.knowledge() < 0 || row.trainingSet() < 0) {
+            return "a negative count";
+        }
+        if (row.matches() != config.evalMatches()) {
+            return "wins, draws and losses add up to " + row.matches() + ", not its " + config.evalMatches()
+                    + " evaluation matches";
+        }
+        long training = (long) row.block() * config.trainPerBlock();
+        if (row.trainingMatches() != training) {
+            return "training_matches " + row.trainingMatches() + " where block " + row.block() + " has " + training;
+        }
+        boolean network = variant != null && variant.network();
+        if (network ? !share(row.mae()) || !share(row.agreement())
+                : !Double.isNaN(row.mae()) || !Double.isNaN(row.agreement())) {
+            return network ? "an MAE or agreement outside 0 to 1" : "an MAE or agreement for a team without a network";
+        }
+        return null;
     }
 
     private static boolean share(double x) {

@@ -19,7 +19,11 @@ final class RecordedArguments {
      * differs, or whose record is damaged; accepts one that differs only in how a number is
      * written (a hand-edited {@code minutes=1} for {@code 1.0}).
      */
-    static void requireSame(Path out, Path args, String have, String want) {
+    static void requireSame(Path out, Path args, String text, String want) {
+        String have = normalized(text);
+        if (have.equals(want)) {
+            return;
+        }
         Map<String, String> wanted = keyValues(want);
         Map<String, String> had = keyValues(have);
         String damaged = !have.startsWith("# qsoccer experiment\n") ? "its first line is not \"# qsoccer experiment\""
@@ -48,14 +52,28 @@ final class RecordedArguments {
         }
     }
 
-    /** The {@code key=value} lines after the first, or null if a line is neither. */
+    /**
+     * The text as an editor may have left it, put back as written: without a byte-order mark,
+     * with Unix line ends, and without blank lines at the end.
+     */
+    static String normalized(String text) {
+        String t = text.startsWith("\uFEFF") ? text.substring(1) : text;
+        t = t.replace("\r\n", "\n");
+        int end = t.length();
+        while (end > 0 && Character.isWhitespace(t.charAt(end - 1))) {
+            end--;
+        }
+        return t.substring(0, end) + "\n";
+    }
+
+    /** The {@code key=value} lines after the first (blank and {@code #} lines skipped), or null if a line is neither. */
     private static Map<String, String> keyValues(String text) {
         Map<String, String> m = new LinkedHashMap<>();
         String[] lines = text.split("\n", -1);
         for (int i = 1; i < lines.length; i++) {
             String line = lines[i];
-            if (line.isEmpty() && i == lines.length - 1) {
-                break;
+            if (line.isBlank() || line.startsWith("#")) {
+                continue;
             }
             int eq = line.indexOf('=');
             if (eq <= 0 || m.put(line.substring(0, eq), line.substring(eq + 1)) != null) {

@@ -91,6 +91,15 @@ class LearningCommandsTest {
     }
 
     @Test
+    void anExperimentRefusesAFolderWhereItsSummaryGoesBeforePlaying() throws IOException {
+        Path out = Files.createDirectories(tmp.resolve("summary-folder"));
+        Files.createDirectories(out.resolve("summary.md"));
+        MatchCommandTest.expectUserError(CliRunner.run("experiment", "--quick", "--quiet", "--out", out.toString()),
+                "--out: " + out.resolve("summary.md") + " is a folder, expected a file");
+        assertTrue(Files.notExists(out.resolve("results.csv")), "no match was played");
+    }
+
+    @Test
     void trainOverlapsTheRetrainingUnlessInLockstepAndThreadsChangeNothing() throws IOException {
         String[] base = {"train", "--variant", "proposed", "--matches", "3", "--minutes", "0.5", "--quiet"};
         Path one = tmp.resolve("one");

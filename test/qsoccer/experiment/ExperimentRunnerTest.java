@@ -188,6 +188,60 @@ class ExperimentRunnerTest {
         assertTrue(e.getMessage().contains("results.csv:3: a second row for proposed seed 1 block "), e.getMessage());
     }
 
+    @Test
+    void aResumeReadsFilesAsAnEditorLeavesThemAndSaysWhatIsWrongWithARow() throws IOException {
+        Path dir = tmp.resolve("edited");
+        new ExperimentRunner(TINY, dir, 1, null).run();
+        Path results = dir.resolve("results.csv");
+        Path args = dir.resolve(ExperimentRunner.ARGS_FILE);
+        String csv = Files.readString(results);
+        // A byte-order mark, Windows line ends and blank lines at the end, in both files; the last
+        // row gone, so that the run plays its block again and writes the file anew.
+        String cut = csv.substring(0, csv.lastIndexOf('\n', csv.length() - 2) + 1);
+        Files.writeString(results, "\uFEFF" + cut.replace("\n", "\r\n") + "\r\n\r\n");
+        Files.writeString(args, "\uFEFF" + Files.readString(args).replace("\n", "\r\n") + "\n\n");
+        new ExperimentRunner(TINY, dir, 1, null).run();
+        assertEquals(csv, Files.readString(results), "read as meant, the missing row played again, written back clean");
+        // A row that is wrong says how.
+        List<String> lines = Files.readAllLines(results);
+        String plain = lines.stream().filter(l -> l.startsWith("plain,1,2,")).findFirst().orElseThrow();
+        String[] f = plain.split(",", -1);
+        f[11] = "0.5";
+        Files.write(results, List.of(lines.get(0), String.join(",", f)));
+        BadInputException e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
+        assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment: an MAE or agreement"
+                + " for a team without a network"), e.getMessage());
+        f = plain.split(",", -1);
+        f[4] = Integer.toString(Integer.parseInt(f[4]) + 1);
+        Files.write(results, List.of(lines.get(0), String.join(",", f)));
+        e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
+        assertTrue(e.getMessage().contains("add up to 3, not its 2 evaluation matches"), e.getMessage());
+    }
+
+    @Test
+    void aResumeRefusesAnOutputItCannotWriteBeforeAnyMatch() throws IOException {
+        Path dir = tmp.resolve("blocked");
+        ExperimentConfig small = new ExperimentConfig(List.of(Variant.PLAIN), 1, 2, 1, 1, 0.25, 5);
+        ExperimentRunner first = new ExperimentRunner(small, dir, 1, null, (m, info, file) -> { });
+        first.stopAfterRows = 2;
+        assertThrows(IllegalStateException.class, first::run);
+        String before = Files.readString(dir.resolve("results.csv"));
+        // The model folder a file, then the replay's place a folder: each refused at once.
+        Path model = dir.resolve("models/plain-seed1");
+        replaceModel(model, null);
+        Files.delete(model);
+        Files.writeString(model, "x");
+        BadInputException e = assertThrows(BadInputException.class,
+                () -> new ExperimentRunner(small, dir, 1, null, (m, info, file) -> { }).run());
+        assertTrue(e.getMessage().endsWith("plain-seed1 is a file, expected a folder"), e.getMessage());
+        Files.delete(model);
+        Files.createDirectories(dir.resolve("replays/plain.qsr"));
+        e = assertThrows(BadInputException.class,
+                () -> new ExperimentRunner(small, dir, 1, null, (m, info, file) -> { }).run());
+        assertTrue(e.getMessage().endsWith("plain.qsr is a folder, expected a file"), e.getMessage());
+        assertEquals(before, Files.readString(dir.resolve("results.csv")), "no match was played");
+    }
+
     /** Empties a model folder and, unless {@code from} is null, copies another model's files into it. */
     private static void replaceModel(Path model, Path from) throws IOException {
         try (var files = Files.list(model)) {
