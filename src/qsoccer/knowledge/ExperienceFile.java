@@ -73,8 +73,18 @@ public final class ExperienceFile {
             String line = r.readLine();
             lineNo = 1;
             checkHeader(file, line);
+            // Blank lines at the end (an editor's, or an echo >>) say nothing, as in a network file;
+            // one with rows after it is refused.
+            int blankAt = 0;
             while ((line = r.readLine()) != null) {
                 lineNo++;
+                if (line.isEmpty()) {
+                    blankAt = blankAt == 0 ? lineNo : blankAt;
+                    continue;
+                }
+                if (blankAt != 0) {
+                    throw bad(file, blankAt, "column 1", "empty line; expected " + COLUMNS.length + " columns");
+                }
                 String[] cells = cells(file, lineNo, line);
                 long inputs = inputs(file, lineNo, cells[0]);
                 int action = action(file, lineNo, cells[1]);

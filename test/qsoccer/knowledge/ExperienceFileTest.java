@@ -119,6 +119,15 @@ class ExperienceFileTest {
     }
 
     @Test
+    void blankLinesAtTheEndAreNothing() throws IOException {
+        Path f = dir.resolve("experience-4.csv");
+        Files.writeString(f, ExperienceFile.HEADER + "\n" + ROW + "\n\n\n");
+        assertEquals(1, ExperienceFile.read(f).size());
+        Files.writeString(f, ExperienceFile.HEADER + "\n\n");
+        assertEquals(0, ExperienceFile.read(f).size());
+    }
+
+    @Test
     void missingFile() {
         Path f = dir.resolve("experience-9.csv");
         BadInputException e = assertThrows(BadInputException.class, () -> ExperienceFile.read(f));
@@ -134,7 +143,8 @@ class ExperienceFileTest {
         "inputs,action,frequency,avg_reward,x|; 1, column 5; unexpected header column 'x'",
         "H|" + ROW + "|10000000000000000000000000000000001,3|; 3, column 3; missing frequency (expected 4 columns, found 2)",
         "H|" + ROW + ",9|; 2, column 5; unexpected extra column (expected 4 columns, found 5)",
-        "H||; 2, column 1; empty line",
+        "H||" + ROW + "|; 2, column 1; empty line",
+        "H|" + ROW + "|||" + ZEROS + ",3,2,1.0|; 3, column 1; empty line",
         "H|1000000000000000000000000000000000,3,2,1.0|; 2, column 1 (inputs); expected 35 characters of 0 and 1, found 34",
         "H|10000000000000000000000000000000002,3,2,1.0|; 2, column 1 (inputs); character 35 is '2', expected 0 or 1",
         "H|" + ZEROS + ",0,2,1.0|; 2, column 2 (action); '0' is not an action 1-28",
