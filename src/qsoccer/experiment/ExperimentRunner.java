@@ -89,6 +89,10 @@ public final class ExperimentRunner {
     }
 
     private List<ResultRow> runLocked() {
+        clearTemporaries(out, RESULTS, ARGS_FILE, "summary.md", "learning-curve.png", "goal-difference.png",
+                "knowledge.png");
+        clearTemporaries(out.resolve(REPLAYS), config.variants().stream().map(v -> v.name() + ".qsr")
+                .toArray(String[]::new));
         checkOutputs();
         rows.addAll(readExistingRows());
         List<Job> jobs = new ArrayList<>();
@@ -153,6 +157,25 @@ public final class ExperimentRunner {
                 // The first file the run writes: a folder that cannot be written shows here.
                 throw new BadInputException("--out: " + e.getMessage());
             }
+        }
+    }
+
+    /** Deletes in {@code dir} the temporary files of writes of these files that were killed before their rename. */
+    private static void clearTemporaries(Path dir, String... targets) {
+        if (!Files.isDirectory(dir)) {
+            return;
+        }
+        try (var entries = Files.list(dir)) {
+            for (Path e : (Iterable<Path>) entries::iterator) {
+                String name = e.getFileName().toString();
+                for (String t : targets) {
+                    if (AtomicFiles.isTemporaryOf(name, t)) {
+                        Files.deleteIfExists(e);
+                    }
+                }
+            }
+        } catch (IOException e) {
+            throw new BadInputException("--out: cannot read " + dir + ": " + AtomicFiles.describe(e));
         }
     }
 

@@ -77,7 +77,7 @@ public final class AtomicFiles {
             if (dir != null) {
                 Files.createDirectories(dir);
             }
-            tmp = Files.createTempFile(dir, tempPrefix(abs), ".tmp");
+            tmp = Files.createTempFile(dir, tempPrefix(abs), TEMP_SUFFIX);
             // Temp files are owner-only; the finished file should read like any other (rw-r--r--).
             try {
                 Files.setPosixFilePermissions(tmp, PosixFilePermissions.fromString("rw-r--r--"));
@@ -145,10 +145,29 @@ public final class AtomicFiles {
      * is near the system's 255-byte limit still gets a temporary name within it.
      */
     private static String tempPrefix(Path abs) {
-        String name = abs.getFileName().toString();
+        return tempPrefix(abs.getFileName().toString());
+    }
+
+    private static String tempPrefix(String name) {
         int cut = name.offsetByCodePoints(0, Math.min(40, name.codePointCount(0, name.length())));
         return "." + name.substring(0, cut);
     }
+
+    /**
+     * Whether a folder entry named {@code entry} is a temporary file of a write of {@code target}
+     * (a file name in the same folder): what a write killed before its rename (kill -9, a power
+     * cut) leaves behind, for a command that owns the folder to clear.
+     */
+    public static boolean isTemporaryOf(String entry, String target) {
+        String prefix = tempPrefix(target);
+        if (!entry.startsWith(prefix) || !entry.endsWith(TEMP_SUFFIX) || entry.length() == prefix.length() + TEMP_SUFFIX.length()) {
+            return false;
+        }
+        String middle = entry.substring(prefix.length(), entry.length() - TEMP_SUFFIX.length());
+        return middle.chars().allMatch(c -> c >= '0' && c <= '9' || c == '-');
+    }
+
+    private static final String TEMP_SUFFIX = ".tmp";
 
     /**
      * Refuses at once, before any long work, a target that {@link #writeBytes} would only fail on

@@ -163,11 +163,17 @@ public final class ModelFolder {
         }
     }
 
+    // A save's .new file, or the temporary file of a write of one killed before its rename.
     private static boolean isLeftover(String name) {
-        return name.startsWith(".") && name.endsWith(NEW) && isModelFile(name.substring(1, name.length() - NEW.length()));
+        if (name.startsWith(".") && name.endsWith(NEW) && isModelFile(name.substring(1, name.length() - NEW.length()))) {
+            return true;
+        }
+        int at = name.indexOf(NEW);
+        return at > 1 && isLeftover(name.substring(1, at + NEW.length()))
+                && AtomicFiles.isTemporaryOf(name, name.substring(1, at + NEW.length()));
     }
 
-    /** Removes the {@code .new} files of a save that stopped before its journal. */
+    /** Removes the {@code .new} files of a save that stopped before its journal, and their temporary files. */
     private static void clearUnfinished(Path dir) {
         try (Stream<Path> entries = Files.list(dir)) {
             for (Path e : (Iterable<Path>) entries::iterator) {

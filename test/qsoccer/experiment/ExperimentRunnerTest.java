@@ -240,6 +240,11 @@ class ExperimentRunnerTest {
                 () -> new ExperimentRunner(small, dir, 1, null, (m, info, file) -> { }).run());
         assertTrue(e.getMessage().endsWith("plain.qsr is a folder, expected a file"), e.getMessage());
         assertEquals(before, Files.readString(dir.resolve("results.csv")), "no match was played");
+        // What a kill -9 during a write leaves is cleared when the run goes on.
+        Files.delete(dir.resolve("replays/plain.qsr"));
+        Path half = Files.writeString(dir.resolve(".results.csv8080808080.tmp"), "variant,se");
+        new ExperimentRunner(small, dir, 1, null, (m, info, file) -> { }).run();
+        assertTrue(Files.notExists(half));
     }
 
     /** Empties a model folder and, unless {@code from} is null, copies another model's files into it. */

@@ -144,6 +144,22 @@ class AtomicFilesTest {
     }
 
     @Test
+    void aWritesTemporaryFileIsKnownByItsName() throws IOException {
+        Path f = tmp.resolve("a.txt");
+        Path[] seen = new Path[1];
+        AtomicFiles.writeText(f, w -> {
+            try (var entries = Files.list(tmp)) {
+                seen[0] = entries.filter(e -> !e.equals(f)).findFirst().orElseThrow();
+            }
+            w.append("x\n");
+        });
+        assertTrue(AtomicFiles.isTemporaryOf(seen[0].getFileName().toString(), "a.txt"), seen[0].toString());
+        assertFalse(AtomicFiles.isTemporaryOf(".a.txt.tmp", "a.txt"));
+        assertFalse(AtomicFiles.isTemporaryOf(".a.txtx12.tmp", "a.txt"));
+        assertFalse(AtomicFiles.isTemporaryOf(".b.txt12.tmp", "a.txt"));
+    }
+
+    @Test
     void aNameNearTheSystemsLimitStillGetsATemporaryFile() throws IOException {
         Path f = tmp.resolve("n".repeat(250) + ".csv");
         AtomicFiles.writeText(f, w -> w.append("long\n"));

@@ -142,6 +142,20 @@ class ModelFolderTest {
     }
 
     @Test
+    void theNextSaveClearsWhatAWriteKilledBeforeItsRenameLeft() throws IOException {
+        Path dir = tmp.resolve("killed");
+        ModelFolder.save(team(Variant.PROPOSED, 3), dir);
+        // As kill -9 leaves them: a .new file, and the temporary file of writing one.
+        Path half = Files.writeString(dir.resolve("..experience-2.csv.new4242424242.tmp"), "inputs,act");
+        Path whole = Files.writeString(dir.resolve(".network-5.txt.new"), "qsoccer-network 1 35 35 28\n");
+        Path mine = Files.writeString(dir.resolve(".notes.1234.tmp"), "the user's own");
+        ModelFolder.save(team(Variant.PROPOSED, 5), dir);
+        assertFalse(Files.exists(half));
+        assertFalse(Files.exists(whole));
+        assertTrue(Files.exists(mine), "another file is left alone");
+    }
+
+    @Test
     void aSaveStoppedBeforeItsJournalLeavesTheOldModel() throws IOException {
         Path dir = tmp.resolve("m");
         LearningTeam a = team(Variant.PROPOSED, 6);
