@@ -57,7 +57,15 @@ public final class Main {
             return 0;
         }
         try {
-            return cmd.run(rest, out, err);
+            int code = cmd.run(rest, out, err);
+            // A full disk or a closed stdout (> /dev/full, >&-): the results are lost, and a
+            // script must be able to tell. A pipe whose reader stopped reading (| head) is the
+            // reader's choice, as for any Unix tool: no word of it.
+            if (out.checkError() && !(out == System.out && stdoutIsAPipe())) {
+                err.println("qsoccer " + cmd.name() + ": cannot write the output (standard output is closed or full)");
+                return 2;
+            }
+            return code;
         } catch (BadInputException e) {
             err.println(Messages.oneLine("qsoccer " + cmd.name() + ": " + e.getMessage()));
             return 2;
@@ -69,6 +77,15 @@ public final class Main {
             // still one line, with enough to report it.
             err.println(Messages.oneLine("qsoccer " + cmd.name() + ": internal error: " + e));
             return 1;
+        }
+    }
+
+    private static boolean stdoutIsAPipe() {
+        try {
+            return java.nio.file.Files.readSymbolicLink(java.nio.file.Path.of("/proc/self/fd/1")).toString()
+                    .startsWith("pipe:");
+        } catch (java.io.IOException | UnsupportedOperationException | SecurityException e) {
+            return false;
         }
     }
 

@@ -86,6 +86,20 @@ class JarIT {
     }
 
     @Test
+    void resultsThatCannotReachStandardOutputAreNotASuccess() throws Exception {
+        org.junit.jupiter.api.Assumptions.assumeTrue(Files.exists(Path.of("/dev/full")));
+        Path jar = Path.of("target/qsoccer.jar").toAbsolutePath();
+        Path err = tmp.resolve("stderr.txt");
+        Process p = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-jar",
+                jar.toString(), "match", "--minutes", "0.2").directory(tmp.toFile())
+                .redirectOutput(new java.io.File("/dev/full")).redirectError(err.toFile()).start();
+        assertTrue(p.waitFor(120, TimeUnit.SECONDS), "timed out");
+        assertEquals(2, p.exitValue());
+        assertEquals("qsoccer match: cannot write the output (standard output is closed or full)",
+                Files.readString(err).strip());
+    }
+
+    @Test
     void helpListsCommands() throws Exception {
         Result r = jar("--help");
         assertEquals(0, r.code);
