@@ -106,6 +106,10 @@ final class Options {
         }
         long n;
         try {
+            // Long.parseLong takes any script's digits (a full-width 5); a number here is ASCII.
+            if (!v.trim().chars().allMatch(c -> c < 128)) {
+                throw new NumberFormatException(v);
+            }
             n = Long.parseLong(v.trim());
         } catch (NumberFormatException e) {
             throw new BadInputException("--" + name + ": expected a whole number, got \"" + v + "\"");
@@ -214,7 +218,7 @@ final class Options {
         if (out == null || other == null) {
             return;
         }
-        boolean same = out.toAbsolutePath().normalize().equals(other.toAbsolutePath().normalize());
+        boolean same = writtenFile(out).equals(writtenFile(other));
         if (!same && Files.exists(out) && Files.exists(other)) {
             try {
                 same = Files.isSameFile(out, other);
@@ -225,6 +229,26 @@ final class Options {
         if (same) {
             throw new BadInputException("--" + option + ": " + out + " is also " + otherName);
         }
+    }
+
+    /**
+     * The file a write to {@code p} replaces or creates, as the system resolves it: links
+     * followed, even one to a file not there yet, and the folder's real path.
+     */
+    static Path writtenFile(Path p) {
+        Path abs = p.toAbsolutePath();
+        try {
+            for (int hops = 0; Files.isSymbolicLink(abs) && hops < 40; hops++) {
+                abs = abs.getParent().toRealPath().resolve(Files.readSymbolicLink(abs));
+            }
+            Path parent = abs.getParent();
+            if (parent != null && Files.isDirectory(parent)) {
+                abs = parent.toRealPath().resolve(abs.getFileName());
+            }
+        } catch (IOException e) {
+            // Not resolvable now: compared as written; the writer reports any real problem.
+        }
+        return abs.normalize();
     }
 
     /**

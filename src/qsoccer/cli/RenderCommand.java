@@ -69,6 +69,13 @@ final class RenderCommand implements Command {
             throw new BadInputException("--at: expected seconds, got \"" + atText + "\"");
         }
         Options.notSameFile("out", png, "the replay being read", Options.path("the replay", o.positional().get(0)));
+        // The picture is a PNG: a name that says otherwise (f.jpg) would mislead whoever opens it.
+        String name = png.getFileName().toString();
+        int dot = name.lastIndexOf('.');
+        if (dot > 0 && !name.substring(dot + 1).equalsIgnoreCase("png")) {
+            throw new BadInputException("--out: " + png + " names a ." + name.substring(dot + 1)
+                    + " file; the picture is a PNG (name it .png)");
+        }
         Replay r = ReplayFiles.positional(o, name());
         if (!(at >= r.firstTime() && at <= r.lastTime())) {
             throw new BadInputException(String.format(Locale.ROOT, "--at: %s s is outside the match (%.1f to %.1f s)",

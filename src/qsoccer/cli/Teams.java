@@ -20,7 +20,11 @@ final class Teams {
         if (!o.has(option)) {
             return home ? TeamSheet.defaultHome() : TeamSheet.defaultAway();
         }
-        return TeamSheet.load(Options.path("--" + option, o.string(option, "")));
+        String file = o.string(option, "");
+        if (file.isBlank()) {
+            throw new BadInputException("--" + option + ": empty file name");
+        }
+        return TeamSheet.load(Options.path("--" + option, file));
     }
 
     /**

@@ -204,6 +204,15 @@ public final class AtomicFiles {
         }
     }
 
+    // The system's words for the two cases every message here calls by the names "folder" and "file".
+    private static String inOurWords(String reason) {
+        return switch (reason) {
+            case "Is a directory" -> "it is a folder";
+            case "Not a directory" -> "a file where a folder should be";
+            default -> reason;
+        };
+    }
+
     /** A short human description of an I/O failure. */
     public static String describe(IOException e) {
         if (e instanceof java.nio.file.NoSuchFileException) {
@@ -219,11 +228,11 @@ public final class AtomicFiles {
             return "not UTF-8 text";
         }
         if (e instanceof java.nio.file.FileSystemException fs && fs.getReason() != null) {
-            return fs.getReason();
+            return inOurWords(fs.getReason());
         }
         String m = e.getMessage();
         if (e.getClass() == IOException.class && m != null) {
-            return m.equals("Is a directory") ? "it is a folder" : m;
+            return inOurWords(m);
         }
         String kind = e.getClass().getSimpleName().replace("Exception", "");
         return m == null ? kind : kind + " " + m;

@@ -188,7 +188,7 @@ class ReplayCommandsTest {
     }
 
     @Test
-    void badOptions() {
+    void badOptions() throws IOException {
         String f = replay.toString();
         String png = dir.resolve("o.png").toString();
         MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "601", "--out", png), "outside the match");
@@ -200,6 +200,10 @@ class ReplayCommandsTest {
         MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "3", "--out", png, "--width", "5"), "--width");
         MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "3", "--out", png, "--player", "home-77"),
                 "home-77");
+        MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "3", "--out", "f.jpg"),
+                "--out: f.jpg names a .jpg file; the picture is a PNG (name it .png)");
+        MatchCommandTest.expectUserError(CliRunner.run("match", "--home-sheet", ""), "--home-sheet: empty file name");
+        MatchCommandTest.expectUserError(CliRunner.run("match", "--seed", "\uff15"), "--seed: expected a whole number");
         MatchCommandTest.expectUserError(CliRunner.run("export", f), "--csv");
         MatchCommandTest.expectUserError(CliRunner.run("export", f, f, "--csv", "x.csv"), "unexpected argument");
         // An output that is the replay being read (or the trace of the same match) is refused unwritten.
@@ -214,6 +218,12 @@ class ReplayCommandsTest {
                 "--replay: " + same + " is also the --trace file");
         MatchCommandTest.expectUserError(CliRunner.run("match", "--minutes", "0.1", "--home-sheet", same, "--trace", same),
                 "--trace: " + same + " is also the --home-sheet file");
+        // A link to a file not there yet names that file too.
+        Path link = dir.resolve("link.x");
+        Files.createSymbolicLink(link, Path.of("same.x"));
+        MatchCommandTest.expectUserError(CliRunner.run("match", "--minutes", "0.1", "--trace", link.toString(), "--replay",
+                same), "--replay: " + same + " is also the --trace file");
+        assertTrue(Files.notExists(dir.resolve("same.x")), "nothing written");
         MatchCommandTest.expectUserError(CliRunner.run("watch", "--minutes", "zero"), "--minutes");
         MatchCommandTest.expectUserError(CliRunner.run("watch", "--home", "nonsense"), "--home");
     }
