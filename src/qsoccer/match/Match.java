@@ -4,7 +4,6 @@ import java.util.ArrayList;
 import java.util.List;
 import java.util.SplittableRandom;
 
-import qsoccer.geom.Angles;
 import qsoccer.geom.Num;
 import qsoccer.geom.Planar;
 import qsoccer.physics.Ball;
@@ -106,7 +105,7 @@ public final class Match {
         sheets[1] = away;
         for (int s = 0; s < 2; s++) {
             formations[s] = new Formation(sheets[s].players());
-            kickers[s] = kickerSlot(sheets[s].players());
+            kickers[s] = KickOff.kickerSlot(sheets[s].players());
             Side side = s == 0 ? Side.HOME : Side.AWAY;
             for (int k = 0; k < TEAM_SIZE; k++) {
                 int i = s * TEAM_SIZE + k;
@@ -387,27 +386,16 @@ public final class Match {
         if (rival == null) {
             return p.index;
         }
-        double wp = duelStrength(p);
-        double wq = duelStrength(rival);
+        double wp = Odds.duelStrength(p);
+        double wq = Odds.duelStrength(rival);
         return rng.nextDouble() * (wp + wq) < wp ? p.index : rival.index;
-    }
-
-    private static double duelStrength(Player p) {
-        Skills s = p.skills;
-        return 0.6 + s.fraction(Skill.STRENGTH) + s.fraction(Skill.BALANCE) + s.fraction(Skill.AGGRESSIVE);
     }
 
     private void firstTouch(Player p, double height, double now) {
         double rvx = ball.vx - p.vx;
         double rvy = ball.vy - p.vy;
         double rel = Math.sqrt(rvx * rvx + rvy * rvy + ball.vz * ball.vz);
-        double accept = p.skills.fraction(Skill.ACCEPT_BALL);
-        double technique = p.skills.fraction(Skill.TECHNIQUE);
-        // Accept Ball: a comfortable ball is taken almost always; a fast or bouncing one less often.
-        double comfort = 9.0 + 9.0 * accept;
-        double fail = 0.02 + 0.045 * Num.max(0, rel - comfort) + (height > 0.5 ? 0.12 * (1 - technique) : 0);
-        fail *= p.noiseScale;
-        if (rng.nextDouble() >= Num.min(0.85, fail)) {
+        if (rng.nextDouble() >= Odds.firstTouchFailure(p, rel, height)) {
             takeControl(p);
         } else {
             fumble(p, now);
@@ -641,20 +629,7 @@ public final class Match {
         if (!inReach) {
             return false;
         }
-        Skills a = t.skills;
-        Skills d = c.skills;
-        double attack = ((sliding ? a.fraction(Skill.SLIDING) : a.fraction(Skill.TACKLE))
-                + a.fraction(Skill.AGGRESSIVE) + a.fraction(Skill.STRENGTH) + a.fraction(Skill.DEFENSIVE)) / 4;
-        double defend = (d.fraction(Skill.DRIBBLE) + d.fraction(Skill.BALANCE) + d.fraction(Skill.STRENGTH)) / 3;
-        // A carrier who shields the ball (body between it and the tackler) is harder to rob: the
-        // odds drop by 0.15 (1 - cos) with the angle, from 0 face to face to 0.30 from straight behind.
-        double toTackler = Math.atan2(t.y - c.y, t.x - c.x);
-        double facing = Math.cos(Angles.diff(toTackler, c.heading));
-        double pWin = 0.55 + 0.6 * (attack - defend) - 0.15 * (1 - facing);
-        // An inconsistent tackler's odds are spread toward a coin toss.
-        pWin = 0.5 + (pWin - 0.5) / t.noiseScale;
-        pWin = Num.max(0.1, Num.min(0.9, pWin));
-        if (rng.nextDouble() >= pWin) {
+        if (rng.nextDouble() >= Odds.tackleWin(t, c, sliding)) {
             // Beaten: he needs a moment to recover before he can turn and chase.
             t.noTouchUntil = now + NO_TOUCH_AFTER_FAILED_TACKLE;
             t.downUntil = Num.max(t.downUntil, now + BEATEN_PAUSE);
@@ -715,59 +690,8 @@ public final class Match {
         pendingTackler = -1;
         ball.set(0, 0, ballParams.radius(), 0, 0, 0);
         ball.spin = 0;
-        double now = time();
-        for (int s = 0; s < 2; s++) {
-            Side side = s == 0 ? Side.HOME : Side.AWAY;
-            Formation f = formations[s];
-            int sign = side.attackSign();
-            boolean kicks = side == kicking;
-            int kicker = kicks ? kickers[s] : -1;
-            for (int k = 0; k < TEAM_SIZE; k++) {
-                Player p = players[s * TEAM_SIZE + k];
-                double ox = f.kickOffX(k);
-                double oy = f.baseY(k);
-                if (k == kicker) {
-                    ox = -0.6;
-                    oy = 0.0;
-                } else {
-                    // Everyone but the kicker starts outside the centre circle.
-                    double r = Math.sqrt(ox * ox + oy * oy);
-                    double minR = Pitch.CENTRE_CIRCLE_RADIUS + 0.5;
-                    if (r < minR) {
-                        ox = -Math.sqrt(Num.max(0, minR * minR - oy * oy));
-                    }
-                }
-                p.x = sign * ox;
-                p.y = sign * oy;
-                p.vx = 0;
-                p.vy = 0;
-                p.heading = side == Side.HOME ? 0.0 : Math.PI;
-                p.targetX = p.x;
-                p.targetY = p.y;
-                p.targetSpeed = 0;
-                p.faceFixed = false;
-                p.facePoint = false;
-                p.downUntil = 0;
-                p.noTouchUntil = 0;
-                p.action = 0;
-                p.actionPhase = 0;
-                p.actionTarget = -1;
-                p.nextDecision = now;
-            }
-        }
+        KickOff.lineUp(players, formations, kickers, kicking, time());
         emit(EventType.KICK_OFF, kicking, first(kicking) + kickers[kicking.ordinal()], -1, 0, true);
-    }
-
-    /** The kicker is the first attacker on the sheet, else the first midfielder, else the last player. */
-    private static int kickerSlot(List<PlayerSheet> ps) {
-        for (Role r : new Role[] {Role.ATT, Role.MID, Role.DEF}) {
-            for (int k = 0; k < ps.size(); k++) {
-                if (ps.get(k).role() == r) {
-                    return k;
-                }
-            }
-        }
-        return ps.size() - 1;
     }
 
     private void emit(EventType type, Side side, int player, int other, int actionId, boolean success) {
