@@ -178,6 +178,9 @@ public final class PitchPainter {
      * The zones' legend, bottom left; drawn last of the picture (by {@link FramePainter}) so that
      * the view sectors do not cross it.
      */
+    /** The most of the pitch's height the zones legend may cover. */
+    static final double LEGEND_MAX_SHARE = 0.45;
+
     static void legend(Graphics2D g, Viewport v, int attackSign) {
         String centering = attackSign > 0 ? "centering area (attacking ->)"
                 : attackSign < 0 ? "centering area (attacking <-)" : "centering area (either end)";
@@ -185,9 +188,14 @@ public final class PitchPainter {
         Color[] colors = {Palette.ZONE_PENALTY, Palette.ZONE_LONG_SHOT, Palette.ZONE_WING, Palette.ZONE_CENTERING,
             Palette.ZONE_CENTRE, Palette.ZONE_THIRD};
         Font font = new Font(Font.SANS_SERIF, Font.PLAIN, (int) Math.max(9, Math.min(13, v.scale() * 1.2)));
-        g.setFont(font);
-        FontMetrics fm = g.getFontMetrics();
+        FontMetrics fm = g.getFontMetrics(font);
         int line = fm.getHeight();
+        // In a picture too small to carry it (a 200 x 150 render) the legend would hide most of
+        // the pitch it explains: the tints and outlines stay, the legend goes.
+        if (line * names.length + 8 > LEGEND_MAX_SHARE * v.len(2 * Pitch.HALF_WIDTH)) {
+            return;
+        }
+        g.setFont(font);
         int box = line - 4;
         int x = (int) v.px(-Pitch.HALF_LENGTH) + 6;
         int y = (int) v.py(-Pitch.HALF_WIDTH) - 6 - line * names.length;

@@ -54,6 +54,18 @@ class FramePainterTest {
     }
 
     @Test
+    void theZonesLegendIsLeftOutOfAPictureTooSmallToCarryIt() {
+        for (int[] size : new int[][] {{200, 150}, {300, 220}, {400, 300}, {640, 420}}) {
+            BufferedImage img = new BufferedImage(size[0], size[1], BufferedImage.TYPE_INT_ARGB);
+            java.awt.Graphics2D g = img.createGraphics();
+            PitchPainter.legend(g, Viewport.fit(size[0], size[1]), 0);
+            g.dispose();
+            boolean drawn = differing(img, new BufferedImage(size[0], size[1], BufferedImage.TYPE_INT_ARGB)) > 0;
+            assertEquals(size[0] >= 400, drawn, "legend at " + size[0] + " x " + size[1]);
+        }
+    }
+
+    @Test
     void theBallGrowsWithItsHeight() {
         Frame f = new Frame();
         REPLAY.sample(10, f);
