@@ -49,7 +49,9 @@ public final class InspectorText {
         if (d == null) {
             b.append(": none yet</p>");
         } else {
-            b.append(" at ").append(Clock.precise(d.time())).append(" &rarr; <b>")
+            double ago = f.time - d.time();
+            b.append(" at ").append(Clock.precise(d.time()))
+                    .append(ago >= 0.05 ? String.format(Locale.ROOT, " (%.1f s ago)", ago) : "").append(" &rarr; <b>")
                     .append(actionName(d.action())).append("</b><br><tt>")
                     .append(Inputs.toString(d.inputs())).append("</tt></p>");
             // The ranking first: "why this action" is what the inspector is opened for.
@@ -62,7 +64,9 @@ public final class InspectorText {
     }
 
     private static void inputs(StringBuilder b, DecisionRecord d) {
-        b.append("<b>Inputs</b> (&#9632; set)<table cellspacing=0 cellpadding=0>");
+        // The sectors drawn on the pitch turn with him between decisions; these inputs do not.
+        b.append("<b>Inputs</b> (&#9632; set)<br><font color='#888888'>as he sensed them at that decision;"
+                + " the view sectors on the pitch show where he looks now</font><table cellspacing=0 cellpadding=0>");
         for (int n = 1; n <= Inputs.COUNT; n++) {
             boolean on = d.input(n);
             b.append("<tr><td>").append(on ? "&#9632;" : "&#9633;").append("</td><td align=right>&nbsp;")

@@ -34,6 +34,10 @@ class InspectorTextTest {
         assertTrue(html.contains("home " + s.number()), html);
         assertTrue(html.contains(s.role().label()));
         assertTrue(html.contains("network"));
+        // How old the inputs are: the pitch's sectors turn with him, the inputs do not.
+        double ago = f.time - d.time();
+        assertTrue(ago < 0.05 || html.contains(String.format(java.util.Locale.ROOT, "(%.1f s ago)", ago)), html);
+        assertTrue(html.contains("as he sensed them at that decision"), html);
         for (Skill k : Skill.values()) {
             assertTrue(html.contains(k.label()), k.label());
         }
