@@ -55,8 +55,7 @@ public final class AtomicFiles {
                 // Appending, never truncating or creating: /dev/stdout opened again must not
                 // cut a file the shell opened for >>, and nothing is made under /dev.
                 if (!Files.exists(abs)) {
-                    throw new BadInputException("cannot write " + target
-                            + ": no such device or file (nothing new is made under /dev or /proc)");
+                    throw new BadInputException("cannot write " + target + ": " + NO_DEVICE);
                 }
                 try (OutputStream out = new java.io.BufferedOutputStream(Files.newOutputStream(abs,
                         java.nio.file.StandardOpenOption.WRITE, java.nio.file.StandardOpenOption.APPEND), 1 << 16)) {
@@ -110,10 +109,11 @@ public final class AtomicFiles {
 
     /**
      * Whether a target is written in place: a device, a pipe or a process's stream. That is
-     * anything under /proc; an existing path that is neither a plain file nor a folder; and under
-     * /dev a link (/dev/stdout, /dev/fd/N, whose file may be one a shell opened for >>) or a
-     * name straight in /dev. A plain file in a folder below /dev (a memory file system such as
-     * /dev/shm) is written like any other.
+     * anything under /proc; an existing path that is neither a plain file nor a folder;
+     * /dev/stdin, /dev/stdout, /dev/stderr and /dev/fd/N (whose file may be one a shell opened
+     * for >>); a name straight in /dev; and under /dev a path whose links, or a folder's on the
+     * way, lead into /proc. A plain file elsewhere below /dev (a memory file system such as
+     * /dev/shm, itself perhaps a link to /run/shm), or a link to one, is written like any other.
      */
     private static boolean straightThrough(Path abs) {
         if (abs.startsWith("/proc")) {
@@ -126,15 +126,40 @@ public final class AtomicFiles {
             return false;
         }
         Path dev = Path.of("/dev");
-        if (abs.equals(dev) || abs.getParent().equals(dev) || Files.isSymbolicLink(abs)) {
+        // By name, for systems where these are not links (macOS's /dev/fd/N is the file itself).
+        if (abs.startsWith("/dev/fd") || abs.equals(Path.of("/dev/stdin")) || abs.equals(Path.of("/dev/stdout"))
+                || abs.equals(Path.of("/dev/stderr"))) {
             return true;
         }
-        // A link among the folders on the way (/dev/fd is one to /proc/self/fd) leads to a
-        // process's files too.
-        for (Path p = abs.getParent(); !p.equals(dev); p = p.getParent()) {
-            if (Files.isSymbolicLink(p)) {
-                return true;
+        if (abs.equals(dev) || (abs.getParent().equals(dev) && !Files.isSymbolicLink(abs))) {
+            return true;
+        }
+        return leadsIntoProc(abs);
+    }
+
+    // Follows a path's links, each hop against its folder's real path, as the system does.
+    private static boolean leadsIntoProc(Path abs) {
+        Path p = abs;
+        try {
+            for (int hops = 0; hops < 40; hops++) {
+                if (p.startsWith("/proc")) {
+                    return true;
+                }
+                Path parent = p.getParent();
+                if (parent == null || !Files.exists(parent)) {
+                    return false;
+                }
+                Path real = parent.toRealPath();
+                if (real.startsWith("/proc")) {
+                    return true;
+                }
+                if (!Files.isSymbolicLink(p)) {
+                    return false;
+                }
+                p = real.resolve(Files.readSymbolicLink(p)).normalize();
             }
+        } catch (IOException e) {
+            return false;
         }
         return false;
     }
@@ -168,6 +193,7 @@ public final class AtomicFiles {
     }
 
     private static final String TEMP_SUFFIX = ".tmp";
+    private static final String NO_DEVICE = "no such device or file (nothing new is made under /dev or /proc)";
 
     /**
      * Refuses at once, before any long work, a target that {@link #writeBytes} would only fail on
@@ -179,6 +205,9 @@ public final class AtomicFiles {
         Path abs = target.toAbsolutePath();
         boolean exists = Files.exists(abs);
         if (straightThrough(abs)) {
+            if (!exists) {
+                throw new BadInputException("cannot write " + target + ": " + NO_DEVICE);
+            }
             return;
         }
         if (exists) {

@@ -78,7 +78,7 @@ public final class ExperienceFile {
             int blankAt = 0;
             while ((line = r.readLine()) != null) {
                 lineNo++;
-                if (line.isEmpty()) {
+                if (line.isBlank()) {
                     blankAt = blankAt == 0 ? lineNo : blankAt;
                     continue;
                 }

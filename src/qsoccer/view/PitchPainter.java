@@ -174,13 +174,13 @@ public final class PitchPainter {
         g.setStroke(old);
     }
 
+    /** The most of the pitch's height the zones legend may cover. */
+    static final double LEGEND_MAX_SHARE = 0.45;
+
     /**
      * The zones' legend, bottom left; drawn last of the picture (by {@link FramePainter}) so that
      * the view sectors do not cross it.
      */
-    /** The most of the pitch's height the zones legend may cover. */
-    static final double LEGEND_MAX_SHARE = 0.45;
-
     static void legend(Graphics2D g, Viewport v, int attackSign) {
         String centering = attackSign > 0 ? "centering area (attacking ->)"
                 : attackSign < 0 ? "centering area (attacking <-)" : "centering area (either end)";

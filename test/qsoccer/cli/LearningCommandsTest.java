@@ -91,12 +91,20 @@ class LearningCommandsTest {
     }
 
     @Test
-    void anExperimentRefusesAFolderWhereItsSummaryGoesBeforePlaying() throws IOException {
-        Path out = Files.createDirectories(tmp.resolve("summary-folder"));
+    void aResumedExperimentRefusesAFolderWhereItsSummaryGoesBeforePlaying() throws IOException {
+        Path out = tmp.resolve("summary-folder");
+        String[] exp = {"experiment", "--variants", "plain", "--seeds", "1", "--blocks", "2", "--train-per-block", "1",
+                "--eval-matches", "1", "--minutes", "0.25", "--out", out.toString(), "--quiet"};
+        assertEquals(0, CliRunner.run(exp).code);
+        // The last block's row gone, so a resumed run would play it; summary.md a folder.
+        Path results = out.resolve("results.csv");
+        List<String> rows = Files.readAllLines(results);
+        Files.write(results, rows.subList(0, rows.size() - 1));
+        Files.delete(out.resolve("summary.md"));
         Files.createDirectories(out.resolve("summary.md"));
-        MatchCommandTest.expectUserError(CliRunner.run("experiment", "--quick", "--quiet", "--out", out.toString()),
-                "--out: " + out.resolve("summary.md") + " is a folder, expected a file");
-        assertTrue(Files.notExists(out.resolve("results.csv")), "no match was played");
+        MatchCommandTest.expectUserError(CliRunner.run(exp), "--out: " + out.resolve("summary.md")
+                + " is a folder, expected a file");
+        assertEquals(rows.size() - 1, Files.readAllLines(results).size(), "no match was played");
     }
 
     @Test

@@ -125,6 +125,10 @@ class AtomicFilesTest {
                 () -> AtomicFiles.writeText(Path.of("/proc/self/qsoccer-nothing.png"), w -> w.append("x")));
         assertEquals("cannot write /proc/self/qsoccer-nothing.png: no such device or file (nothing new is made"
                 + " under /dev or /proc)", e.getMessage());
+        // Refused by the check before any work, too.
+        e = assertThrows(BadInputException.class, () -> AtomicFiles.checkWritable(Path.of("/dev/qsoccer-nothing.csv")));
+        assertTrue(e.getMessage().endsWith("no such device or file (nothing new is made under /dev or /proc)"),
+                e.getMessage());
     }
 
     @Test
@@ -137,6 +141,12 @@ class AtomicFilesTest {
             AtomicFiles.writeText(f, w -> w.append("one\n"));
             AtomicFiles.writeText(f, w -> w.append("two\n"));
             assertEquals("two\n", Files.readString(f));
+            // A link there to that file: the file is replaced, the link stays.
+            Path link = Files.createSymbolicLink(f.resolveSibling("link.txt"), Path.of("a.txt"));
+            AtomicFiles.writeText(link, w -> w.append("three\n"));
+            assertEquals("three\n", Files.readString(f));
+            assertTrue(Files.isSymbolicLink(link));
+            Files.delete(link);
         } finally {
             Files.deleteIfExists(f);
             Files.deleteIfExists(f.getParent());

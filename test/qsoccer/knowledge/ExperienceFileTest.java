@@ -121,7 +121,7 @@ class ExperienceFileTest {
     @Test
     void blankLinesAtTheEndAreNothing() throws IOException {
         Path f = dir.resolve("experience-4.csv");
-        Files.writeString(f, ExperienceFile.HEADER + "\n" + ROW + "\n\n\n");
+        Files.writeString(f, ExperienceFile.HEADER + "\n" + ROW + "\n\n \t\n");
         assertEquals(1, ExperienceFile.read(f).size());
         Files.writeString(f, ExperienceFile.HEADER + "\n\n");
         assertEquals(0, ExperienceFile.read(f).size());

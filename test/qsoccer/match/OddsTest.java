@@ -56,7 +56,7 @@ class OddsTest {
     }
 
     @Test
-    void aFirstTouchFailsMoreOftenForAFastOrHighBallAndAtMostFiveInSix() {
+    void aFirstTouchFailsMoreOftenForAFastOrHighBallAndAtMost85InAHundred() {
         Player p = player(1, Side.HOME, Skills.uniform(10));
         double easy = Odds.firstTouchFailure(p, 5, 0.1);
         assertTrue(Odds.firstTouchFailure(p, 25, 0.1) > easy, "fast");
