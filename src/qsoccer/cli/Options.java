@@ -238,9 +238,8 @@ final class Options {
     static Path writtenFile(Path p) {
         Path abs = p.toAbsolutePath();
         try {
-            for (int hops = 0; Files.isSymbolicLink(abs) && hops < 40; hops++) {
-                abs = abs.getParent().toRealPath().resolve(Files.readSymbolicLink(abs));
-            }
+            Path linked = AtomicFiles.followLinks(abs);
+            abs = linked == null ? abs : linked;
             Path parent = abs.getParent();
             if (parent != null && Files.isDirectory(parent)) {
                 abs = parent.toRealPath().resolve(abs.getFileName());

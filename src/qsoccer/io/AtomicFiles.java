@@ -64,13 +64,9 @@ public final class AtomicFiles {
                 return;
             }
             // A link is followed, so the file it names gets the new content and the link stays.
-            // Each hop resolves the link's text against its folder's real path, as the system
-            // does (a ".." in it is then resolved by the system too, never as text).
-            for (int hops = 0; Files.isSymbolicLink(abs); hops++) {
-                if (hops == 40) {
-                    throw new BadInputException("cannot write " + target + ": a loop of links");
-                }
-                abs = abs.getParent().toRealPath().resolve(Files.readSymbolicLink(abs));
+            abs = followLinks(abs);
+            if (abs == null) {
+                throw new BadInputException("cannot write " + target + ": a loop of links");
             }
             Path dir = abs.getParent();
             if (dir != null) {
@@ -105,6 +101,23 @@ public final class AtomicFiles {
                 }
             }
         }
+    }
+
+    /**
+     * The file that {@code abs} (an absolute path) names after its links, even one to a file not
+     * there yet, or null for a loop of links. Each hop resolves the link's text against its
+     * folder's real path, as the system does (a ".." in it is then resolved by the system too,
+     * never as text).
+     */
+    public static Path followLinks(Path abs) throws IOException {
+        Path p = abs;
+        for (int hops = 0; Files.isSymbolicLink(p); hops++) {
+            if (hops == 40) {
+                return null;
+            }
+            p = p.getParent().toRealPath().resolve(Files.readSymbolicLink(p));
+        }
+        return p;
     }
 
     /**

@@ -165,12 +165,20 @@ public final class ModelFolder {
 
     // A save's .new file, or the temporary file of a write of one killed before its rename.
     private static boolean isLeftover(String name) {
-        if (name.startsWith(".") && name.endsWith(NEW) && isModelFile(name.substring(1, name.length() - NEW.length()))) {
-            return true;
+        return isNewFile(name) || isTemporaryOfNewFile(name);
+    }
+
+    private static boolean isNewFile(String name) {
+        return name.startsWith(".") && name.endsWith(NEW) && isModelFile(name.substring(1, name.length() - NEW.length()));
+    }
+
+    private static boolean isTemporaryOfNewFile(String name) {
+        int end = name.indexOf(NEW) + NEW.length();
+        if (end <= NEW.length() + 1) {
+            return false;
         }
-        int at = name.indexOf(NEW);
-        return at > 1 && isLeftover(name.substring(1, at + NEW.length()))
-                && AtomicFiles.isTemporaryOf(name, name.substring(1, at + NEW.length()));
+        String target = name.substring(1, end);
+        return isNewFile(target) && AtomicFiles.isTemporaryOf(name, target);
     }
 
     /** Removes the {@code .new} files of a save that stopped before its journal, and their temporary files. */
