@@ -159,14 +159,23 @@ public final class Summary {
         }
         Stats.Interval vsD = Stats.meanInterval(dD);
         Stats.Interval vsT = Stats.meanInterval(dT);
-        boolean clearD = vsD.low() > 0 || vsD.high() < 0;
-        boolean clearT = vsT.low() > 0 || vsT.high() < 0;
+        // Every seed giving the very same difference (a tiny run, where goal differences take few
+        // values) makes an interval of zero width: no spread to judge a margin by, so not clear.
+        boolean flatD = vsD.low() == vsD.high();
+        boolean flatT = vsT.low() == vsT.high();
+        boolean clearD = !flatD && (vsD.low() > 0 || vsD.high() < 0);
+        boolean clearT = !flatT && (vsT.low() > 0 || vsT.high() < 0);
         String how = clearD && clearT ? "Both margins are clear over the seeds"
-                : clearD || clearT ? "One margin is clear over the seeds, the other within their spread"
+                : clearD || clearT ? "One margin is clear over the seeds, the other " + (flatD || flatT
+                        ? "cannot be judged" : "within their spread")
+                : flatD || flatT ? "Neither margin is clear over the seeds"
                 : "Both margins are within the spread over seeds";
         return String.format(Locale.ROOT, "%s (per-seed difference in goal difference per match over the blocks, "
-                + "95 %% t interval: proposed minus decomposition %+.2f [%+.2f, %+.2f], minus transfer %+.2f [%+.2f, %+.2f]).",
-                how, vsD.mean(), vsD.low(), vsD.high(), vsT.mean(), vsT.low(), vsT.high());
+                + "95 %% t interval: proposed minus decomposition %+.2f [%+.2f, %+.2f], minus transfer %+.2f [%+.2f, %+.2f])%s",
+                how, vsD.mean(), vsD.low(), vsD.high(), vsT.mean(), vsT.low(), vsT.high(), flatD || flatT
+                        ? ". An interval of zero width means that every seed gave the same difference: too few seeds"
+                                + " or matches to judge the spread by."
+                        : ".");
     }
 
     /** For each seed that both variants ran: a's mean goal difference per match over its blocks minus b's. */

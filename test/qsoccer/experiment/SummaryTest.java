@@ -35,12 +35,24 @@ class SummaryTest {
 
     @Test
     void aMarginWithinTheSpreadOverSeedsIsCalledSo() {
-        // proposed concedes 1 goal per match fewer than decomposition on every seed (clear), and
-        // against transfer it is ahead on seeds 1 and 4 and behind on seeds 2 and 3 (not clear).
-        List<ResultRow> rs = rows(new int[] {10, 20, 30, 40}, new int[] {20, 30, 40, 50}, new int[] {30, 10, 20, 50});
+        // proposed concedes 1 or 1.5 goals per match fewer than decomposition on every seed
+        // (clear), and against transfer it is ahead on seeds 1 and 4 and behind on seeds 2 and 3
+        // (not clear).
+        List<ResultRow> rs = rows(new int[] {10, 20, 30, 40}, new int[] {20, 35, 40, 55}, new int[] {30, 10, 20, 50});
         String s = Summary.margins(rs);
         assertTrue(s.startsWith("One margin is clear over the seeds, the other within their spread"), s);
+        assertTrue(s.contains("proposed minus decomposition +1.25 [+0.79, +1.71]"), s);
+    }
+
+    @Test
+    void seedsThatGiveTheVerySameDifferenceLeaveNoSpreadToJudgeBy() {
+        // proposed concedes exactly 1 goal per match fewer than decomposition on every seed: an
+        // interval of zero width, which a tiny run gives by chance, is not taken for a clear margin.
+        List<ResultRow> rs = rows(new int[] {10, 20, 30, 40}, new int[] {20, 30, 40, 50}, new int[] {30, 10, 20, 50});
+        String s = Summary.margins(rs);
+        assertTrue(s.startsWith("Neither margin is clear over the seeds"), s);
         assertTrue(s.contains("proposed minus decomposition +1.00 [+1.00, +1.00]"), s);
+        assertTrue(s.endsWith("too few seeds or matches to judge the spread by."), s);
     }
 
     @Test
