@@ -38,6 +38,7 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
     private final LearningTeam team;
     private final Side side;
     private final RewardScheme scheme;
+    private final double gamma;
     private final Match match;
     private final boolean[] inBox = new boolean[Match.TEAM_SIZE];
     private final boolean[] inZone = new boolean[Match.TEAM_SIZE];
@@ -50,6 +51,15 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
 
     /** Tracks the learners of {@code team}, playing on {@code side} of {@code sim}. */
     public RewardTracker(LearningTeam team, Side side, Simulation sim) {
+        this(team, side, sim, LearningTeam.GAMMA);
+    }
+
+    /**
+     * The same with another discount along the chains, for measurements: with 0 each reward
+     * stays with the decision that earned it and the table holds plain average rewards.
+     */
+    RewardTracker(LearningTeam team, Side side, Simulation sim, double gamma) {
+        this.gamma = gamma;
         this.team = team;
         this.side = side;
         this.scheme = RewardScheme.of(team.variant());
@@ -87,7 +97,7 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
     private void give(Learner l, boolean teamHasBall, RewardEvent e) {
         double r = scheme.reward(l.role, teamHasBall, e);
         if (!Double.isNaN(r)) {
-            l.log.reward(r, l.table, LearningTeam.GAMMA);
+            l.log.reward(r, l.table, gamma);
             rewardsGiven++;
             // The whole chain is rewarded: a pending kick's decision went with it.
             kickPending[l.slot] = false;
@@ -105,7 +115,7 @@ public final class RewardTracker implements DecisionListener, MatchListener, Tic
         }
         double r = scheme.reward(l.role, teamHasBall, e);
         if (!Double.isNaN(r)) {
-            l.log.rewardEarlier(sinceKick[l.slot], r, l.table, LearningTeam.GAMMA);
+            l.log.rewardEarlier(sinceKick[l.slot], r, l.table, gamma);
             rewardsGiven++;
         }
         kickPending[l.slot] = false;
