@@ -186,9 +186,6 @@ final class Options {
             throw new BadInputException("--" + name + ": empty file name");
         }
         Path p = path("--" + name, v);
-        if (Files.isDirectory(p)) {
-            throw new BadInputException("--" + name + ": " + v + " is a folder, expected a file");
-        }
         try {
             AtomicFiles.checkWritable(p);
         } catch (BadInputException e) {

@@ -198,9 +198,6 @@ public final class ExperimentRunner {
 
     /** A file the run will write: not a folder, and in a folder that can be written. */
     public static void requireWritableFile(Path f) {
-        if (Files.isDirectory(f)) {
-            throw new BadInputException("--out: " + f + " is a folder, expected a file");
-        }
         try {
             AtomicFiles.checkWritable(f);
         } catch (BadInputException e) {
@@ -212,9 +209,7 @@ public final class ExperimentRunner {
         if (Files.exists(d) && !Files.isDirectory(d)) {
             throw new BadInputException("--out: " + d + " is a file, expected a folder");
         }
-        if (Files.isDirectory(d) && !Files.isWritable(d)) {
-            throw new BadInputException("--out: cannot write in " + d + ": permission denied");
-        }
+        // Its manifest's check finds a folder that cannot be written in.
         requireWritableFile(d.resolve(ModelFolder.MANIFEST));
     }
 

@@ -211,10 +211,13 @@ public final class AtomicFiles {
     /**
      * Refuses at once, before any long work, a target that {@link #writeBytes} would only fail on
      * at the end: the nearest folder of it that exists must be a folder this process may write
-     * in (the missing folders below it are made when the file is written). Devices and pipes,
-     * written straight through, are not checked here.
+     * in (the missing folders below it are made when the file is written), and the target must
+     * not be a folder itself. Devices and pipes, written straight through, must exist.
      */
     public static void checkWritable(Path target) {
+        if (Files.isDirectory(target)) {
+            throw new BadInputException(target + " is a folder, expected a file");
+        }
         Path abs = target.toAbsolutePath();
         boolean exists = Files.exists(abs);
         if (straightThrough(abs)) {
