@@ -8,6 +8,7 @@ import java.util.Set;
 import qsoccer.match.Match;
 import qsoccer.match.Side;
 import qsoccer.match.TeamSheet;
+import qsoccer.policy.Lineups;
 import qsoccer.policy.Policy;
 import qsoccer.replay.Recorder;
 import qsoccer.sim.MatchStats;
@@ -38,7 +39,10 @@ final class MatchCommand implements Command {
             Plays one match headless and prints one line per statistic,
             "stat <name> <home> <away>", then the score "home <goals> - <goals> away".
 
-              --home P          home policy: rule, random or a model folder (default rule)
+              --home P          home policy: rule, rule:LEVEL, random or a model folder
+                                (default rule); LEVEL is easy, medium, hard or a share P
+                                in [0, 1] of outfield decisions made at random (rule =
+                                rule:hard = rule:0, the full rule team)
               --away P          away policy (default rule)
               --home-sheet F    team sheet CSV replacing the default home sheet
               --away-sheet F    team sheet CSV replacing the default away sheet
@@ -69,7 +73,7 @@ final class MatchCommand implements Command {
         }
         for (String side : new String[] {"home", "away"}) {
             String word = o.string(side, "rule");
-            Path model = word.equals("rule") || word.equals("random") || word.isBlank() ? null : Options.path("--" + side, word);
+            Path model = Lineups.isWord(word) || word.isBlank() ? null : Options.path("--" + side, word);
             Options.notInside("trace", trace, "the --" + side + " model folder", model);
             Options.notInside("replay", replay, "the --" + side + " model folder", model);
         }

@@ -28,25 +28,39 @@ final class Teams {
     }
 
     /**
-     * Fills the 11 policies of one side from a word: {@code rule}, {@code random}, or a model
-     * folder. Every keeper plays by the rules (thesis 1.2: the goalkeeper is not trained).
+     * Fills the 11 policies of one side from a word: a built-in team ({@code random}, {@code rule}
+     * or {@code rule:LEVEL}) or a model folder. Every keeper plays by the rules (thesis 1.2: the
+     * goalkeeper is not trained).
      */
     static void fill(Policy[] all, int first, TeamSheet sheet, String option, String word) {
         if (Lineups.isWord(word)) {
-            fillWord(all, first, sheet, word);
+            fillWord(all, first, sheet, spec(option, word));
             return;
         }
         Path dir = word.isBlank() ? null : Options.path("--" + option, word);
         if (dir == null || !Files.isDirectory(dir)) {
-            throw new BadInputException("--" + option + ": expected rule, random or a model folder, got \"" + word + "\"");
+            throw new BadInputException("--" + option + ": expected " + Lineups.FORMS + " or a model folder, got \""
+                    + word + "\"");
         }
         LearningTeam team = ModelFolder.load(dir, sheet);
         // Explain: a replay or the viewer can show the outputs behind each choice.
         System.arraycopy(team.policies(0, true), 0, all, first, Match.TEAM_SIZE);
     }
 
-    /** Fills one side with the rule or random policy (keeper: rule). */
+    /** Fills one side with a built-in team (keeper: rule); the word must be a valid spec. */
     static void fillWord(Policy[] all, int first, TeamSheet sheet, String word) {
         System.arraycopy(Lineups.side(word, sheet), 0, all, first, Match.TEAM_SIZE);
+    }
+
+    /**
+     * The canonical built-in team spec an option gives ({@code rule:hard} is {@code rule}),
+     * refusing a bad one in one line that names the option and the accepted forms.
+     */
+    static String spec(String option, String word) {
+        try {
+            return Lineups.canonical(word);
+        } catch (BadInputException e) {
+            throw new BadInputException("--" + option + ": " + e.getMessage());
+        }
     }
 }

@@ -14,6 +14,7 @@ import qsoccer.learn.ModelFolder;
 import qsoccer.learn.TrainingRun;
 import qsoccer.learn.Variant;
 import qsoccer.match.TeamSheet;
+import qsoccer.policy.Lineups;
 import qsoccer.sim.Seeds;
 
 /** {@code train}: a learning team trains against the rule team and is saved as a model folder. */
@@ -32,7 +33,7 @@ final class TrainCommand implements Command {
     public String help() {
         return """
             usage: train --variant V --model DIR [--matches N] [--seed N] [--minutes M]
-                         [--threads N] [--lockstep] [--quiet]
+                         [--opponent P] [--threads N] [--lockstep] [--quiet]
 
             Trains 10 learners (the keeper plays by the rules) against the rule-based
             team, learning as they play, and writes the model folder DIR
@@ -50,6 +51,10 @@ final class TrainCommand implements Command {
               --seed N      the run's seed (default 1); a continued run keeps the
                             model's
               --minutes M   simulated minutes per match (default 10)
+              --opponent P  the team trained against: rule (the full rule team, the
+                            default), rule:easy, rule:medium, rule:hard, rule:P (a share P
+                            of outfield decisions made at random) or random; a continued
+                            run may train against another
               --threads N   threads that retrain networks (default: one fewer than the
                             cores, at least 1, so that one plays the next match, and
                             joins them when it waits; all cores with --lockstep); the
@@ -62,7 +67,7 @@ final class TrainCommand implements Command {
 
     @Override
     public int run(String[] args, PrintStream out, PrintStream err) {
-        Options o = Options.parse(name(), args, Set.of("variant", "model", "matches", "seed", "minutes", "threads"),
+        Options o = Options.parse(name(), args, Set.of("variant", "model", "matches", "seed", "minutes", "threads", "opponent"),
                 Set.of("quiet", "lockstep"));
         o.noPositional();
         if (!o.has("variant")) {
@@ -78,6 +83,7 @@ final class TrainCommand implements Command {
             throw new BadInputException("--variant: " + e.getMessage());
         }
         int matches = (int) o.integer("matches", 30, 1, 1_000_000);
+        String opponent = Teams.spec("opponent", o.string("opponent", "rule"));
         long seed = o.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
         double minutes = o.minutes(10);
         Path dir = o.folder("model", "");
@@ -92,12 +98,12 @@ final class TrainCommand implements Command {
         }
         // Two runs on one folder would each save over the other's work: one at a time.
         try (FolderLock lock = FolderLock.acquire(dir, "--model", "another train")) {
-            return train(o, variant, matches, seed, minutes, dir, out, err);
+            return train(o, variant, opponent, matches, seed, minutes, dir, out, err);
         }
     }
 
-    private int train(Options o, Variant variant, int matches, long seed, double minutes, Path dir,
-                      PrintStream out, PrintStream err) {
+    private int train(Options o, Variant variant, String opponent, int matches, long seed, double minutes,
+                      Path dir, PrintStream out, PrintStream err) {
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         ModelFolder.recover(dir);
@@ -134,7 +140,8 @@ final class TrainCommand implements Command {
         long learnNanos = 0;
         for (int m = 0; m < matches; m++) {
             long matchSeed = Seeds.derive(team.seed(), Seeds.of("train"), Seeds.of(variant.name()), team.matchesTrained());
-            TrainingRun.MatchReport r = TrainingRun.trainOne(team, away, matchSeed, minutes);
+            TrainingRun.MatchReport r = TrainingRun.trainOne(team, away, Lineups.side(opponent, away), matchSeed,
+                    minutes);
             gf += r.goalsFor();
             ga += r.goalsAgainst();
             simNanos += r.simNanos();
@@ -149,8 +156,9 @@ final class TrainCommand implements Command {
         team.finishRetraining();
         learnNanos += System.nanoTime() - t0;
         Options.writing("model", () -> ModelFolder.save(team, dir));
-        out.printf(Locale.ROOT, "trained %s for %d %s (%d in all): goals %d-%d, knowledge %d, training set %d%n",
-                variant.name(), matches, matches == 1 ? "match" : "matches", team.matchesTrained(), gf, ga,
+        out.printf(Locale.ROOT, "trained %s for %d %s%s (%d in all): goals %d-%d, knowledge %d, training set %d%n",
+                variant.name(), matches, matches == 1 ? "match" : "matches",
+                opponent.equals("rule") ? "" : " against " + opponent, team.matchesTrained(), gf, ga,
                 team.knowledge(), team.trainingSetSize());
         if (variant.network()) {
             if (Double.isNaN(team.mae())) {

@@ -33,7 +33,8 @@ final class WatchCommand implements Command {
             has been played can be stepped back through. The options are match's,
             without --trace and --replay.
 
-              --home P          home policy: rule, random or a model folder (default rule)
+              --home P          home policy: rule, rule:LEVEL (easy, medium, hard or a
+                                share P in [0, 1]), random or a model folder (default rule)
               --away P          away policy (default rule)
               --home-sheet F    team sheet CSV replacing the default home sheet
               --away-sheet F    team sheet CSV replacing the default away sheet

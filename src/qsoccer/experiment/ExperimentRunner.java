@@ -31,8 +31,9 @@ import qsoccer.sim.Simulation;
 
 /**
  * Runs an experiment (thesis 5.3): for each variant and seed, a learning team trains against the
- * rule team in blocks; after each block its greedy team is evaluated on fresh seeds with no
- * learning. Jobs (one per variant and seed) run in parallel; every match's seed comes from its
+ * opponent (the rule team by default) in blocks; after each block its greedy team is evaluated on
+ * fresh seeds with no learning, against the opponent and, with the ladder, each of the rule
+ * team's levels. Jobs (one per variant and seed) run in parallel; every match's seed comes from its
  * coordinates, so results do not depend on the number of threads. After each block the team is
  * saved and results.csv rewritten, atomically, so a killed run resumes from its last block.
  */
@@ -90,7 +91,7 @@ public final class ExperimentRunner {
 
     private List<ResultRow> runLocked() {
         clearTemporaries(out, RESULTS, ARGS_FILE, "summary.md", "learning-curve.png", "goal-difference.png",
-                "knowledge.png");
+                "knowledge.png", "ladder.png");
         clearTemporaries(out.resolve(REPLAYS), config.variants().stream().map(v -> v.name() + ".qsr")
                 .toArray(String[]::new));
         checkOutputs();
@@ -106,9 +107,8 @@ public final class ExperimentRunner {
             }
         }
         // Work units: an evaluation match is one, a training match two (it also learns).
-        long perVariantSeed = (long) config.blocks() * (2L * config.trainPerBlock() + config.evalMatches());
-        unitsTotal = (long) config.variants().size() * config.seeds() * perVariantSeed
-                + 2L * config.seeds() * config.evalMatches();
+        unitsTotal = (long) config.variants().size() * config.seeds() * config.blocks() * blockUnits()
+                + 2L * config.seeds() * evaluationUnits();
         List<Callable<Void>> tasks = new ArrayList<>();
         for (Job j : jobs) {
             tasks.add(() -> {
@@ -242,9 +242,10 @@ public final class ExperimentRunner {
                     throw new BadInputException(f + ":" + (i + 1) + ": not a results row of this experiment: " + why
                             + "; mend or delete the line (the run plays it again), or delete the folder to start again");
                 }
-                if (!seen.add(row.variant() + "," + row.seed() + "," + row.block())) {
-                    throw new BadInputException(f + ":" + (i + 1) + ": a second row for " + row.variant() + " seed "
-                            + row.seed() + " block " + row.block() + "; delete the folder to start again");
+                if (!seen.add(row.variant() + "," + row.opponent() + "," + row.seed() + "," + row.block())) {
+                    throw new BadInputException(f + ":" + (i + 1) + ": a second row for " + row.variant() + " against "
+                            + row.opponent() + " seed " + row.seed() + " block " + row.block()
+                            + "; delete the folder to start again");
                 }
                 r.add(row);
             }
@@ -267,6 +268,10 @@ public final class ExperimentRunner {
         if (!reference && variant == null) {
             return "no team " + row.variant() + " in it";
         }
+        if (!config.evaluationOpponents().contains(row.opponent())) {
+            return "no opponent " + row.opponent() + " in it (it plays " + String.join(", ", config.evaluationOpponents())
+                    + ")";
+        }
         if (row.seed() < 1 || row.seed() > config.seeds()) {
             return "seed " + row.seed() + " is not one of its 1 to " + config.seeds();
         }
@@ -275,7 +280,7 @@ public final class ExperimentRunner {
                     : " is not one of its 1 to " + config.blocks());
         }
         if (row.wins() < 0 || row.draws() < 0 || row.losses() < 0 || row.goalsFor() < 0 || row.goalsAgainst() < 0
-                || row.knowledge() < 0 || row.trainingSet() < 0) {
+                || row.shotsFor() < 0 || row.shotsAgainst() < 0 || row.knowledge() < 0 || row.trainingSet() < 0) {
             return "a negative count";
         }
         if (row.matches() != config.evalMatches()) {
@@ -298,15 +303,36 @@ public final class ExperimentRunner {
         return Double.isNaN(x) || (x >= 0 && x <= 1);
     }
 
-    private boolean hasRow(String variant, int seed, int block) {
+    private boolean hasRow(String variant, String opponent, int seed, int block) {
         synchronized (rows) {
             for (ResultRow r : rows) {
-                if (r.variant().equals(variant) && r.seed() == seed && r.block() == block) {
+                if (r.variant().equals(variant) && r.opponent().equals(opponent) && r.seed() == seed
+                        && r.block() == block) {
                     return true;
                 }
             }
             return false;
         }
+    }
+
+    /** Whether a block's evaluation has a row against every opponent. */
+    private boolean hasRows(String variant, int seed, int block) {
+        for (String o : config.evaluationOpponents()) {
+            if (!hasRow(variant, o, seed, block)) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    /** Work units of one block of one job: its training matches (two each) and its evaluations. */
+    private long blockUnits() {
+        return 2L * config.trainPerBlock() + evaluationUnits();
+    }
+
+    /** Work units of one evaluation: its matches against every opponent. */
+    private long evaluationUnits() {
+        return (long) config.evalMatches() * config.evaluationOpponents().size();
     }
 
     private void addRow(ResultRow row) {
@@ -326,14 +352,19 @@ public final class ExperimentRunner {
         }
     }
 
-    /** Rows in a fixed order: references first, then variants in the order asked, by seed and block. */
+    /**
+     * Rows in a fixed order: references first, then variants in the order asked; within a team,
+     * the experiment's opponent first, then the ladder's rungs; then by seed and block.
+     */
     private List<ResultRow> sorted(List<ResultRow> in) {
         List<String> order = new ArrayList<>(List.of("rule", "random"));
         for (Variant v : config.variants()) {
             order.add(v.name());
         }
+        List<String> opponents = config.evaluationOpponents();
         List<ResultRow> s = new ArrayList<>(in);
         s.sort(Comparator.comparingInt((ResultRow r) -> order.indexOf(r.variant()))
+                .thenComparingInt(r -> opponents.indexOf(r.opponent()))
                 .thenComparingInt(ResultRow::seed).thenComparingInt(ResultRow::block));
         return s;
     }
@@ -384,7 +415,7 @@ public final class ExperimentRunner {
             if (finished(state, firstMissing)) {
                 // Nothing left to do: not even loading the model, the slow part of a rerun that
                 // only redraws the charts.
-                advance((long) config.blocks() * (2L * config.trainPerBlock() + config.evalMatches()), name);
+                advance(config.blocks() * blockUnits(), name);
                 return;
             }
             LearningTeam loaded = Files.isRegularFile(state.resolve(ModelFolder.MANIFEST))
@@ -411,8 +442,8 @@ public final class ExperimentRunner {
             team.retrainThreads(Math.max(1, Runtime.getRuntime().availableProcessors() / threads));
             for (int block = 1; block <= config.blocks(); block++) {
                 boolean trained = team.matchesTrained() >= block * t;
-                if (trained && hasRow(name, seed + 1, block)) {
-                    advance(2L * t + config.evalMatches(), name);
+                if (trained && hasRows(name, seed + 1, block)) {
+                    advance(blockUnits(), name);
                     continue;
                 }
                 if (!trained) {
@@ -421,26 +452,29 @@ public final class ExperimentRunner {
                     while (team.matchesTrained() < block * t) {
                         long s = Seeds.derive(config.seed(), Seeds.of("train"), Seeds.of(name), seed,
                                 team.matchesTrained());
-                        TrainingRun.trainOne(team, away, s, config.minutes());
+                        TrainingRun.trainOne(team, away, Lineups.side(config.opponent(), away), s,
+                                config.minutes());
                         advance(2, String.format("%s seed %d: block %d/%d, training", name, seed + 1, block,
                                 config.blocks()));
                     }
                     ModelFolder.save(team, state);
-                    if (hasRow(name, seed + 1, block)) {
+                }
+                final int b = block;
+                for (String opponent : config.evaluationOpponents()) {
+                    if (hasRow(name, opponent, seed + 1, block)) {
                         advance(config.evalMatches(), name);
                         continue;
                     }
+                    MatchSeries.Result r = MatchSeries.play(home, i -> team.policies(0, false), away,
+                            i -> Lineups.side(opponent, away), config.evalMatches(), i -> evalSeed(b, i),
+                            config.minutes(), 1);
+                    advance(config.evalMatches(), String.format("%s seed %d: block %d/%d, evaluated%s", name,
+                            seed + 1, block, config.blocks(), opponent.equals(config.opponent()) ? ""
+                                    : " against " + opponent));
+                    addRow(new ResultRow(name, opponent, seed + 1, block, team.matchesTrained(), r.wins(), r.draws(),
+                            r.losses(), r.goalsFor(), r.goalsAgainst(), r.shotsFor(), r.shotsAgainst(),
+                            team.knowledge(), team.trainingSetSize(), team.mae(), team.agreement()));
                 }
-                final int b = block;
-                MatchSeries.Result r = MatchSeries.play(home, i -> team.policies(0, false), away, i -> Lineups.side("rule", away),
-                        config.evalMatches(),
-                        i -> evalSeed(b, i),
-                        config.minutes(), 1);
-                advance(config.evalMatches(), String.format("%s seed %d: block %d/%d, evaluated", name, seed + 1,
-                        block, config.blocks()));
-                addRow(new ResultRow(name, seed + 1, block, team.matchesTrained(), r.wins(), r.draws(), r.losses(),
-                        r.goalsFor(), r.goalsAgainst(), team.knowledge(), team.trainingSetSize(), team.mae(),
-                        team.agreement()));
             }
             if (seed == 0 && keeper != null) {
                 keepReplay(team, home, away);
@@ -465,7 +499,7 @@ public final class ExperimentRunner {
         /** The first block without its row (blocks + 1 when every block has one). */
         int firstMissingBlock() {
             int b = 1;
-            while (b <= config.blocks() && hasRow(name, seed + 1, b)) {
+            while (b <= config.blocks() && hasRows(name, seed + 1, b)) {
                 b++;
             }
             return b;
@@ -487,23 +521,26 @@ public final class ExperimentRunner {
             long s = evalSeed(config.blocks(), 0);
             Policy[] all = new Policy[Match.PLAYERS];
             System.arraycopy(team.policies(0, true), 0, all, 0, Match.TEAM_SIZE);
-            System.arraycopy(Lineups.side("rule", away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
+            System.arraycopy(Lineups.side(config.opponent(), away), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
             keeper.playAndKeep(new Simulation(home, away, config.minutes(), s, all), s, file);
         }
 
         void reference() {
-            if (hasRow(name, seed + 1, 0)) {
-                advance(config.evalMatches(), name);
-                return;
-            }
             TeamSheet home = TeamSheet.defaultHome();
             TeamSheet away = TeamSheet.defaultAway();
-            MatchSeries.Result r = MatchSeries.play(home, i -> Lineups.side(name, home), away, i -> Lineups.side("rule", away),
-                    config.evalMatches(), i -> evalSeed(0, i),
-                    config.minutes(), 1);
-            advance(config.evalMatches(), "reference " + name);
-            addRow(new ResultRow(name, seed + 1, 0, 0, r.wins(), r.draws(), r.losses(), r.goalsFor(), r.goalsAgainst(),
-                    0, 0, Double.NaN, Double.NaN));
+            for (String opponent : config.evaluationOpponents()) {
+                if (hasRow(name, opponent, seed + 1, 0)) {
+                    advance(config.evalMatches(), name);
+                    continue;
+                }
+                MatchSeries.Result r = MatchSeries.play(home, i -> Lineups.side(name, home), away,
+                        i -> Lineups.side(opponent, away), config.evalMatches(), i -> evalSeed(0, i),
+                        config.minutes(), 1);
+                advance(config.evalMatches(), "reference " + name + (opponent.equals(config.opponent()) ? ""
+                        : " against " + opponent));
+                addRow(new ResultRow(name, opponent, seed + 1, 0, 0, r.wins(), r.draws(), r.losses(), r.goalsFor(),
+                        r.goalsAgainst(), r.shotsFor(), r.shotsAgainst(), 0, 0, Double.NaN, Double.NaN));
+            }
         }
     }
 

@@ -6,6 +6,7 @@ import java.util.Map;
 
 import qsoccer.io.BadInputException;
 import qsoccer.io.Numbers;
+import qsoccer.policy.Lineups;
 
 /**
  * The arguments an output folder records ({@code experiment.properties}) set against this run's:
@@ -26,6 +27,11 @@ final class RecordedArguments {
         }
         Map<String, String> wanted = keyValues(want);
         Map<String, String> had = keyValues(have);
+        if (had != null) {
+            // Folders written before these arguments existed ran with their defaults.
+            had.putIfAbsent("opponent", ExperimentConfig.DEFAULT_OPPONENT);
+            had.putIfAbsent("ladder", "false");
+        }
         String damaged = !have.startsWith("# qsoccer experiment\n") ? "its first line is not \"# qsoccer experiment\""
                 : had == null ? "a line is not key=value"
                 : !had.keySet().equals(wanted.keySet()) ? "it has the keys " + had.keySet() + ", expected " + wanted.keySet()
@@ -83,11 +89,22 @@ final class RecordedArguments {
         return m;
     }
 
+    /** A recorded opponent in canonical form ({@code rule:hard} is {@code rule}); null if it is none. */
+    private static String opponent(String v) {
+        try {
+            return Lineups.canonical(v.strip());
+        } catch (BadInputException e) {
+            return null;
+        }
+    }
+
     /** A recorded argument as a comparable value: a number for the numeric keys; null if malformed. */
     private static Object argumentValue(String key, String v) {
         try {
             return switch (key) {
                 case "variants" -> v;
+                case "opponent" -> opponent(v);
+                case "ladder" -> v.equals("true") || v.equals("false") ? v : null;
                 case "minutes" -> Double.valueOf(Numbers.decimal(v.strip()) + 0.0);
                 default -> Long.valueOf(Long.parseLong(v.strip()));
             };

@@ -6,15 +6,17 @@ import qsoccer.io.Numbers;
 
 /**
  * One row of results.csv: a variant's greedy team after a block of training, evaluated against
- * the rule team. Reference rows (variant {@code rule} or {@code random}) have block 0 and no
- * learning figures. Knowledge and training set are counts; MAE and agreement are empty without a
- * network.
+ * an opponent (the experiment's, or a ladder level). Reference rows (variant {@code rule} or
+ * {@code random}) have block 0 and no learning figures. Knowledge and training set are counts;
+ * MAE and agreement are empty without a network.
  */
-public record ResultRow(String variant, int seed, int block, int trainingMatches, int wins, int draws, int losses,
-                        int goalsFor, int goalsAgainst, int knowledge, int trainingSet, double mae, double agreement) {
+public record ResultRow(String variant, String opponent, int seed, int block, int trainingMatches, int wins,
+                        int draws, int losses, int goalsFor, int goalsAgainst, int shotsFor, int shotsAgainst,
+                        int knowledge, int trainingSet, double mae, double agreement) {
     /** The CSV header. */
-    public static final String HEADER = "variant,seed,block,training_matches,wins,draws,losses,goals_for,goals_against,"
-            + "knowledge,training_set,mae,agreement";
+    public static final String HEADER = "variant,opponent,seed,block,training_matches,wins,draws,losses,goals_for,"
+            + "goals_against,shots_for,shots_against,knowledge,training_set,mae,agreement";
+    private static final int COLUMNS = HEADER.split(",").length;
 
     /** Matches evaluated. */
     public int matches() {
@@ -31,10 +33,16 @@ public record ResultRow(String variant, int seed, int block, int trainingMatches
         return matches() == 0 ? 0 : (double) (goalsFor - goalsAgainst) / matches();
     }
 
+    /** Whether the row's team and seed are the other row's (its opponent and block aside). */
+    public boolean sameTeam(ResultRow o) {
+        return variant.equals(o.variant) && seed == o.seed;
+    }
+
     /** The row as CSV. */
     public String csv() {
-        return variant + "," + seed + "," + block + "," + trainingMatches + "," + wins + "," + draws + "," + losses + ","
-                + goalsFor + "," + goalsAgainst + "," + knowledge + "," + trainingSet + "," + num(mae) + "," + num(agreement);
+        return variant + "," + opponent + "," + seed + "," + block + "," + trainingMatches + "," + wins + "," + draws
+                + "," + losses + "," + goalsFor + "," + goalsAgainst + "," + shotsFor + "," + shotsAgainst + ","
+                + knowledge + "," + trainingSet + "," + num(mae) + "," + num(agreement);
     }
 
     private static String num(double d) {
@@ -44,13 +52,14 @@ public record ResultRow(String variant, int seed, int block, int trainingMatches
     /** Parses a row written by {@link #csv}; returns null if it is not one. */
     public static ResultRow parse(String line) {
         String[] f = line.split(",", -1);
-        if (f.length != 13) {
+        if (f.length != COLUMNS) {
             return null;
         }
         try {
-            return new ResultRow(f[0], Integer.parseInt(f[1]), Integer.parseInt(f[2]), Integer.parseInt(f[3]),
-                    Integer.parseInt(f[4]), Integer.parseInt(f[5]), Integer.parseInt(f[6]), Integer.parseInt(f[7]),
-                    Integer.parseInt(f[8]), Integer.parseInt(f[9]), Integer.parseInt(f[10]), dbl(f[11]), dbl(f[12]));
+            return new ResultRow(f[0], f[1], Integer.parseInt(f[2]), Integer.parseInt(f[3]), Integer.parseInt(f[4]),
+                    Integer.parseInt(f[5]), Integer.parseInt(f[6]), Integer.parseInt(f[7]), Integer.parseInt(f[8]),
+                    Integer.parseInt(f[9]), Integer.parseInt(f[10]), Integer.parseInt(f[11]), Integer.parseInt(f[12]),
+                    Integer.parseInt(f[13]), dbl(f[14]), dbl(f[15]));
         } catch (NumberFormatException e) {
             return null;
         }

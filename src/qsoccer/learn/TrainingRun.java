@@ -5,10 +5,10 @@ import qsoccer.match.Side;
 import qsoccer.match.TeamSheet;
 import qsoccer.policy.ExplorePolicy;
 import qsoccer.policy.Policy;
-import qsoccer.policy.RulePolicy;
+import qsoccer.policy.Lineups;
 import qsoccer.sim.Simulation;
 
-/** Plays a learning team's training matches against the rule-based team, one after another. */
+/** Plays a learning team's training matches against an opponent (the rule-based team by default), one after another. */
 public final class TrainingRun {
     private TrainingRun() {}
 
@@ -17,19 +17,23 @@ public final class TrainingRun {
                               long learnNanos) {
     }
 
-    /**
-     * One training match: the team (home, exploring) against the rule team (away) on {@code seed},
-     * learning as it plays, then the between-match work (transfer, filter, networks; overlapped,
-     * the retraining goes on while the next training match is played: {@link LearningTeam#afterMatch}).
-     */
+    /** One training match against the full rule team: {@link #trainOne(LearningTeam, TeamSheet, Policy[], long, double)}. */
     public static MatchReport trainOne(LearningTeam team, TeamSheet opponentSheet, long seed, double minutes) {
+        return trainOne(team, opponentSheet, Lineups.side("rule", opponentSheet), seed, minutes);
+    }
+
+    /**
+     * One training match: the team (home, exploring) against the opponent (away: its 11 policies
+     * in sheet order) on {@code seed}, learning as it plays, then the between-match work
+     * (transfer, filter, networks; overlapped, the retraining goes on while the next training
+     * match is played: {@link LearningTeam#afterMatch}).
+     */
+    public static MatchReport trainOne(LearningTeam team, TeamSheet opponentSheet, Policy[] opponent, long seed,
+                                       double minutes) {
         double eps = ExplorePolicy.scheduledEpsilon(team.matchesTrained());
         Policy[] all = new Policy[Match.PLAYERS];
         System.arraycopy(team.playingPolicies(eps, false), 0, all, 0, Match.TEAM_SIZE);
-        Policy rule = new RulePolicy();
-        for (int i = Match.TEAM_SIZE; i < Match.PLAYERS; i++) {
-            all[i] = rule;
-        }
+        System.arraycopy(opponent, 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
         Simulation sim = new Simulation(team.sheet(), opponentSheet, minutes, seed, all);
         RewardTracker tracker = new RewardTracker(team, Side.HOME, sim);
         team.tablesChanging();

@@ -18,17 +18,41 @@ import qsoccer.policy.Policy;
 public final class MatchSeries {
     private MatchSeries() {}
 
-    /** Wins, draws, losses and goals, from the home team's side. */
-    public record Result(int wins, int draws, int losses, int goalsFor, int goalsAgainst) {
-        public static final Result NONE = new Result(0, 0, 0, 0, 0);
+    /**
+     * Wins, draws, losses, goals and shots, from the home team's side, and the sum over matches
+     * of the squared goal difference (for the spread of the goal difference per match).
+     */
+    public record Result(int wins, int draws, int losses, int goalsFor, int goalsAgainst, int shotsFor,
+                         int shotsAgainst, long goalDifferenceSquares) {
+        public static final Result NONE = new Result(0, 0, 0, 0, 0, 0, 0, 0);
 
         public Result plus(Result o) {
             return new Result(wins + o.wins, draws + o.draws, losses + o.losses, goalsFor + o.goalsFor,
-                    goalsAgainst + o.goalsAgainst);
+                    goalsAgainst + o.goalsAgainst, shotsFor + o.shotsFor, shotsAgainst + o.shotsAgainst,
+                    goalDifferenceSquares + o.goalDifferenceSquares);
         }
 
         public int matches() {
             return wins + draws + losses;
+        }
+
+        /** Goals for minus against, per match (NaN with no matches). */
+        public double goalDifferencePerMatch() {
+            return matches() == 0 ? Double.NaN : (double) (goalsFor - goalsAgainst) / matches();
+        }
+
+        /**
+         * Half the width of the 95 % interval of the goal difference per match (normal
+         * approximation over the matches, which are independent; NaN with fewer than two).
+         */
+        public double goalDifferenceHalfWidth95() {
+            int n = matches();
+            if (n < 2) {
+                return Double.NaN;
+            }
+            double mean = goalDifferencePerMatch();
+            double variance = Math.max(0, (goalDifferenceSquares - n * mean * mean) / (n - 1));
+            return 1.959963984540054 * Math.sqrt(variance / n);
         }
 
         /** The spec's last line of {@code evaluate}. */
@@ -75,9 +99,12 @@ public final class MatchSeries {
         System.arraycopy(home.apply(index), 0, all, 0, Match.TEAM_SIZE);
         System.arraycopy(away.apply(index), 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
         Simulation sim = new Simulation(homeSheet, awaySheet, minutes, seed, all);
+        MatchStats stats = new MatchStats();
+        sim.addMatchListener(stats);
         sim.run();
         int h = sim.match().goals(Side.HOME);
         int a = sim.match().goals(Side.AWAY);
-        return new Result(h > a ? 1 : 0, h == a ? 1 : 0, h < a ? 1 : 0, h, a);
+        return new Result(h > a ? 1 : 0, h == a ? 1 : 0, h < a ? 1 : 0, h, a, stats.shots(Side.HOME),
+                stats.shots(Side.AWAY), (long) (h - a) * (h - a));
     }
 }

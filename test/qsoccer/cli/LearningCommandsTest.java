@@ -164,7 +164,7 @@ class LearningCommandsTest {
     void evaluatePolicies() {
         CliRunner r = CliRunner.run("evaluate", "--policy", "random", "--matches", "2", "--minutes", "0.5");
         assertEquals(0, r.code, r.err);
-        assertTrue(r.out.startsWith("wins "), r.out);
+        assertTrue(r.out.strip().lines().reduce((x, y) -> y).orElse("").startsWith("wins "), "the last line: " + r.out);
     }
 
     @Test

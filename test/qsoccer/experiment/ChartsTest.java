@@ -26,11 +26,11 @@ class ChartsTest {
         List<ResultRow> rows = new ArrayList<>();
         // Two seeds, 10 matches per evaluation: -2.5 per match after 10 training matches, -1.5 after 20.
         for (int seed = 1; seed <= 2; seed++) {
-            rows.add(new ResultRow("proposed", seed, 1, 10, 0, 0, 10, 5, 30, 100, 50, 0.1, 0.3));
-            rows.add(new ResultRow("proposed", seed, 2, 20, 0, 2, 8, 5, 20, 200, 90, 0.1, 0.3));
+            rows.add(new ResultRow("proposed", "rule", seed, 1, 10, 0, 0, 10, 5, 30, 0, 0, 100, 50, 0.1, 0.3));
+            rows.add(new ResultRow("proposed", "rule", seed, 2, 20, 0, 2, 8, 5, 20, 0, 0, 200, 90, 0.1, 0.3));
         }
-        rows.add(new ResultRow("rule", 1, 0, 0, 3, 4, 3, 10, 10, 0, 0, Double.NaN, Double.NaN));
-        rows.add(new ResultRow("random", 1, 0, 0, 0, 0, 10, 0, 35, 0, 0, Double.NaN, Double.NaN));
+        rows.add(new ResultRow("rule", "rule", 1, 0, 0, 3, 4, 3, 10, 10, 0, 0, 0, 0, Double.NaN, Double.NaN));
+        rows.add(new ResultRow("random", "rule", 1, 0, 0, 0, 0, 10, 0, 35, 0, 0, 0, 0, Double.NaN, Double.NaN));
         assertEquals(-2.5, rows.get(0).goalDifferencePerMatch(), 1e-12);
         Path file = dir.resolve("gd.png");
         Charts.goalDifference(rows, List.of("proposed"), file);

@@ -161,14 +161,14 @@ class ExperimentRunnerTest {
                 e.getMessage());
         String[] f = lines.get(3).split(",", -1);
         assertEquals("proposed", f[0]);
-        f[2] = "7"; // block 7 of an experiment of 2 blocks
+        f[3] = "7"; // block 7 of an experiment of 2 blocks
         Files.write(results, List.of(lines.get(0), String.join(",", f)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment"), e.getMessage());
         // Figures the experiment could not have written: a negative count, matches that do not
         // add up to its evaluation matches, training matches not of the block, an MAE above 1.
         String[] good = lines.get(3).split(",", -1);
-        int[][] edits = {{5, -1}, {4, Integer.parseInt(good[4]) + 1}, {3, Integer.parseInt(good[3]) + 1}};
+        int[][] edits = {{6, -1}, {5, Integer.parseInt(good[5]) + 1}, {4, Integer.parseInt(good[4]) + 1}};
         for (int[] edit : edits) {
             String[] g = good.clone();
             g[edit[0]] = Integer.toString(edit[1]);
@@ -178,14 +178,14 @@ class ExperimentRunnerTest {
                     String.join(",", g) + ": " + e.getMessage());
         }
         String[] badMae = good.clone();
-        badMae[11] = "2.5";
+        badMae[14] = "2.5";
         Files.write(results, List.of(lines.get(0), String.join(",", badMae)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment"), e.getMessage());
         // A row given twice.
         Files.write(results, List.of(lines.get(0), lines.get(3), lines.get(3)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
-        assertTrue(e.getMessage().contains("results.csv:3: a second row for proposed seed 1 block "), e.getMessage());
+        assertTrue(e.getMessage().contains("results.csv:3: a second row for proposed against rule seed 1 block "), e.getMessage());
     }
 
     @Test
@@ -204,15 +204,15 @@ class ExperimentRunnerTest {
         assertEquals(csv, Files.readString(results), "read as meant, the missing row played again, written back clean");
         // A row that is wrong says how.
         List<String> lines = Files.readAllLines(results);
-        String plain = lines.stream().filter(l -> l.startsWith("plain,1,2,")).findFirst().orElseThrow();
+        String plain = lines.stream().filter(l -> l.startsWith("plain,rule,1,2,")).findFirst().orElseThrow();
         String[] f = plain.split(",", -1);
-        f[11] = "0.5";
+        f[14] = "0.5";
         Files.write(results, List.of(lines.get(0), String.join(",", f)));
         BadInputException e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("results.csv:2: not a results row of this experiment: an MAE or agreement"
                 + " for a team without a network"), e.getMessage());
         f = plain.split(",", -1);
-        f[4] = Integer.toString(Integer.parseInt(f[4]) + 1);
+        f[5] = Integer.toString(Integer.parseInt(f[5]) + 1);
         Files.write(results, List.of(lines.get(0), String.join(",", f)));
         e = assertThrows(BadInputException.class, () -> new ExperimentRunner(TINY, dir, 1, null).run());
         assertTrue(e.getMessage().contains("add up to 3, not its 2 evaluation matches"), e.getMessage());

@@ -11,7 +11,7 @@ import org.junit.jupiter.api.Test;
 class SummaryTest {
     /** A row of 10 evaluation matches with this goal difference (all draws or losses). */
     private static ResultRow row(String variant, int seed, int block, int goalsFor, int goalsAgainst) {
-        return new ResultRow(variant, seed, block, 10 * block, 0, 2, 8, goalsFor, goalsAgainst, 100, 50, 0.1, 0.5);
+        return new ResultRow(variant, "rule", seed, block, 10 * block, 0, 2, 8, goalsFor, goalsAgainst, 0, 0, 100, 50, 0.1, 0.5);
     }
 
     private static List<ResultRow> rows(int[] proposedAgainst, int[] decompositionAgainst, int[] transferAgainst) {
