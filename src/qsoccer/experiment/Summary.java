@@ -240,8 +240,10 @@ public final class Summary {
         if (clear.isEmpty()) {
             return "No difference between the learning variants is clear of the spread over seeds.";
         }
+        int pairs = byGoals.size() * (byGoals.size() - 1) / 2;
         return "Clear over the seeds (per-seed goal difference per match over the blocks, 95 % t interval): "
-                + String.join("; ", clear) + "; the other differences are within the spread.";
+                + String.join("; ", clear) + (clear.size() < pairs ? "; the other differences are within the spread."
+                        : ".");
     }
 
     /** The plain-text table for stdout. */

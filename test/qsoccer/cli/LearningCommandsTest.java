@@ -268,4 +268,30 @@ class LearningCommandsTest {
                 "other arguments");
         assertEquals(before, Files.readString(out.resolve("results.csv")));
     }
+
+    @Test
+    void anExperimentAgainstALevelWithTheLadder() throws IOException {
+        Path out = tmp.resolve("ladder");
+        String[] args = {"experiment", "--variants", "plain", "--seeds", "1", "--blocks", "1", "--train-per-block", "1",
+            "--eval-matches", "1", "--minutes", "0.25", "--opponent", "rule:easy", "--ladder", "--out", out.toString(),
+            "--quiet"};
+        CliRunner r = CliRunner.run(args);
+        assertEquals(0, r.code, r.err);
+        assertTrue(Files.size(out.resolve("ladder.png")) > 0);
+        assertTrue(Files.readString(out.resolve("experiment.properties")).contains("\nopponent=rule:easy\nladder=true\n"));
+        List<String> csv = Files.readAllLines(out.resolve("results.csv"));
+        // Each of rule, random and plain against rule:easy (its own opponent), rule:medium and rule.
+        assertEquals(1 + 3 * 3, csv.size(), String.join("\n", csv));
+        assertTrue(csv.get(1).startsWith("rule,rule:easy,1,0,"), csv.get(1));
+        assertTrue(csv.stream().anyMatch(l -> l.startsWith("plain,rule:medium,1,1,")), String.join("\n", csv));
+        String summary = Files.readString(out.resolve("summary.md"));
+        assertTrue(summary.contains("evaluated against `rule:easy`, the rule-based team with 80 % of its outfield"
+                + " decisions made at random"), summary);
+        assertTrue(summary.contains("| team | rule:easy | rule:medium | rule |"), summary);
+        // The same folder with another opponent is another experiment.
+        String before = Files.readString(out.resolve("results.csv"));
+        args[args.length - 5] = "rule:medium";
+        MatchCommandTest.expectUserError(CliRunner.run(args), "other arguments (opponent=rule:easy there, rule:medium here");
+        assertEquals(before, Files.readString(out.resolve("results.csv")));
+    }
 }
