@@ -50,7 +50,7 @@ public final class LadderChart {
         g.setColor(Color.WHITE);
         g.fillRect(0, 0, WIDTH, HEIGHT);
         int left = 110;
-        int right = WIDTH - 230;
+        int right = WIDTH - 290;
         int top = 70;
         int bottom = HEIGHT - 110;
         final double y0 = yMin;
@@ -128,7 +128,8 @@ public final class LadderChart {
             g.setColor(Color.BLACK);
             g.setStroke(new BasicStroke(1f));
             g.drawRect(right + 25, ly - 14, 30, 18);
-            g.drawString("against " + levels.get(li), right + 65, ly);
+            g.drawString("against " + levels.get(li) + (levels.get(li).equals("rule") ? " (hard)" : ""), right + 65,
+                    ly);
             ly += 30;
         }
         g.setColor(Color.DARK_GRAY);
