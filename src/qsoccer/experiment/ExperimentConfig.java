@@ -44,6 +44,45 @@ public record ExperimentConfig(List<Variant> variants, int seeds, int blocks, in
                 ladder);
     }
 
+    /**
+     * The experiment an output folder's record describes ({@link #describe}'s keys; a record of
+     * an older version without opponent or ladder ran with their defaults).
+     *
+     * @throws IllegalArgumentException naming the first key that is missing or not valid
+     */
+    public static ExperimentConfig fromRecord(java.util.Map<String, String> kv) {
+        String key = "variants";
+        try {
+            List<Variant> vs = new java.util.ArrayList<>();
+            for (String w : kv.get(key).split(",", -1)) {
+                vs.add(Variant.parse(w.strip()));
+            }
+            key = "seeds";
+            int seeds = Integer.parseInt(kv.get(key).strip());
+            key = "blocks";
+            int blocks = Integer.parseInt(kv.get(key).strip());
+            key = "train_per_block";
+            int train = Integer.parseInt(kv.get(key).strip());
+            key = "eval_matches";
+            int eval = Integer.parseInt(kv.get(key).strip());
+            key = "minutes";
+            double minutes = qsoccer.io.Numbers.decimal(kv.get(key).strip()) + 0.0;
+            key = "seed";
+            long seed = Long.parseLong(kv.get(key).strip());
+            key = "opponent";
+            String opponent = qsoccer.policy.Lineups.canonical(kv.getOrDefault(key, DEFAULT_OPPONENT).strip());
+            key = "ladder";
+            String ladder = kv.getOrDefault(key, "false").strip();
+            if (!ladder.equals("true") && !ladder.equals("false")) {
+                throw new IllegalArgumentException(key);
+            }
+            return new ExperimentConfig(List.copyOf(vs), seeds, blocks, train, eval, minutes, seed, opponent,
+                    ladder.equals("true"));
+        } catch (RuntimeException e) {
+            throw new IllegalArgumentException(key, e);
+        }
+    }
+
     /** Training matches per variant and seed in all. */
     public int trainingMatches() {
         return blocks * trainPerBlock;

@@ -51,6 +51,7 @@ public final class ExperimentRunner {
     private static final String REPLAYS = "replays";
 
     private final ExperimentConfig config;
+    private final Shard shard;
     private final Path out;
     private final int threads;
     private final ProgressListener progress;
@@ -73,7 +74,17 @@ public final class ExperimentRunner {
      */
     public ExperimentRunner(ExperimentConfig config, Path out, int threads, ProgressListener progress,
             MatchKeeper keeper) {
+        this(config, null, out, threads, progress, keeper);
+    }
+
+    /**
+     * A run of one shard of the experiment (null: the whole of it, as one machine runs it), which
+     * records the shard in the folder beside the arguments and plays only the shard's jobs.
+     */
+    public ExperimentRunner(ExperimentConfig config, Shard shard, Path out, int threads, ProgressListener progress,
+            MatchKeeper keeper) {
         this.config = config;
+        this.shard = shard;
         this.out = out;
         this.threads = Math.max(1, threads);
         this.progress = progress;
@@ -97,18 +108,12 @@ public final class ExperimentRunner {
         checkOutputs();
         rows.addAll(readExistingRows());
         List<Job> jobs = new ArrayList<>();
-        for (int s = 0; s < config.seeds(); s++) {
-            jobs.add(new Job("rule", null, s));
-            jobs.add(new Job("random", null, s));
+        for (Shard.Job j : myJobs()) {
+            Variant v = config.variants().stream().filter(x -> x.name().equals(j.team())).findFirst().orElse(null);
+            jobs.add(new Job(j.team(), v, j.seed()));
+            // Work units: an evaluation match is one, a training match two (it also learns).
+            unitsTotal += v == null ? evaluationUnits() : config.blocks() * blockUnits();
         }
-        for (Variant v : config.variants()) {
-            for (int s = 0; s < config.seeds(); s++) {
-                jobs.add(new Job(v.name(), v, s));
-            }
-        }
-        // Work units: an evaluation match is one, a training match two (it also learns).
-        unitsTotal = (long) config.variants().size() * config.seeds() * config.blocks() * blockUnits()
-                + 2L * config.seeds() * evaluationUnits();
         List<Callable<Void>> tasks = new ArrayList<>();
         for (Job j : jobs) {
             tasks.add(() -> {
@@ -120,6 +125,66 @@ public final class ExperimentRunner {
         synchronized (rows) {
             return sorted(rows);
         }
+    }
+
+    /** The jobs this run plays: all of them, or its shard's. */
+    private List<Shard.Job> myJobs() {
+        Shard s = shard == null ? Shard.ALL : shard;
+        return Shard.jobs(config, s.count()).stream().filter(s::holds).toList();
+    }
+
+    /** The first lines of experiment.properties: the arguments, and the shard if this is one. */
+    String record() {
+        return "# qsoccer experiment\n" + config.describe() + (shard == null ? "" : "shard=" + shard + "\n");
+    }
+
+    /** The number of jobs this run plays. */
+    public int jobCount() {
+        return myJobs().size();
+    }
+
+    /**
+     * The rows of a finished shard folder, for a merge: its record must be this run's, every row
+     * one of its jobs', and every row, final model and kept replay there; otherwise one line says
+     * what is missing. Plays nothing and writes nothing.
+     */
+    List<ResultRow> finishedRows() {
+        Path args = out.resolve(ARGS_FILE);
+        if (!Files.isRegularFile(args)) {
+            throw new BadInputException(out + ": not a shard folder (no " + ARGS_FILE + ")");
+        }
+        List<ResultRow> r = readExistingRows();
+        rows.addAll(r);
+        long expected = 0;
+        for (Shard.Job j : myJobs()) {
+            expected += (long) config.evaluationOpponents().size() * (j.learns() ? config.blocks() : 1);
+            if (j.learns()) {
+                ModelFolder.Header h = ModelFolder.header(stateDir(j.team(), j.seed()));
+                boolean model = h != null && h.matchesTrained() == config.trainingMatches();
+                boolean replay = keeper == null || j.seed() != 0 || Files.isRegularFile(out.resolve(REPLAYS)
+                        .resolve(j.team() + ".qsr"));
+                if (!model || !replay) {
+                    throw new BadInputException(out + ": shard " + shard + " is not finished (" + j.team() + " seed "
+                            + (j.seed() + 1) + " has no final " + (model ? "replay" : "model")
+                            + "); run its command again to finish it");
+                }
+            }
+        }
+        if (r.size() != expected) {
+            throw new BadInputException(out + ": shard " + shard + " is not finished (" + r.size() + " of its "
+                    + expected + " results rows); run its command again to finish it");
+        }
+        return r;
+    }
+
+    /** Where a job's final model is, in this run's folder. */
+    Path modelDir(Shard.Job j) {
+        return stateDir(j.team(), j.seed());
+    }
+
+    /** Where a variant's kept replay is, in this run's folder. */
+    Path replayFile(String variant) {
+        return out.resolve(REPLAYS).resolve(variant + ".qsr");
     }
 
     /** The output folder: new, or one this same experiment started (then resumed). */
@@ -136,7 +201,7 @@ public final class ExperimentRunner {
             }
         }
         Path args = out.resolve(ARGS_FILE);
-        String want = "# qsoccer experiment\n" + config.describe();
+        String want = record();
         if (Files.exists(args)) {
             String have;
             try {
@@ -186,12 +251,12 @@ public final class ExperimentRunner {
      */
     private void checkOutputs() {
         requireWritableFile(out.resolve(RESULTS));
-        for (Variant v : config.variants()) {
-            for (int s = 0; s < config.seeds(); s++) {
-                requireWritableFolder(stateDir(v.name(), s));
-            }
-            if (keeper != null) {
-                requireWritableFile(out.resolve(REPLAYS).resolve(v.name() + ".qsr"));
+        for (Shard.Job j : myJobs()) {
+            if (j.learns()) {
+                requireWritableFolder(stateDir(j.team(), j.seed()));
+                if (keeper != null && j.seed() == 0) {
+                    requireWritableFile(out.resolve(REPLAYS).resolve(j.team() + ".qsr"));
+                }
             }
         }
     }
@@ -275,6 +340,9 @@ public final class ExperimentRunner {
         if (row.seed() < 1 || row.seed() > config.seeds()) {
             return "seed " + row.seed() + " is not one of its 1 to " + config.seeds();
         }
+        if (myJobs().stream().noneMatch(j -> j.team().equals(row.variant()) && j.seed() + 1 == row.seed())) {
+            return row.variant() + " seed " + row.seed() + " is not a job of shard " + shard;
+        }
         if (reference ? row.block() != 0 : row.block() < 1 || row.block() > config.blocks()) {
             return "block " + row.block() + (reference ? ", where a reference team has block 0"
                     : " is not one of its 1 to " + config.blocks());
@@ -357,6 +425,11 @@ public final class ExperimentRunner {
      * the experiment's opponent first, then the ladder's rungs; then by seed and block.
      */
     private List<ResultRow> sorted(List<ResultRow> in) {
+        return sorted(in, config);
+    }
+
+    /** Rows in the order a run of this experiment writes them. */
+    public static List<ResultRow> sorted(List<ResultRow> in, ExperimentConfig config) {
         List<String> order = new ArrayList<>(List.of("rule", "random"));
         for (Variant v : config.variants()) {
             order.add(v.name());

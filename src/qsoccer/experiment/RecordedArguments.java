@@ -31,7 +31,10 @@ final class RecordedArguments {
             // Folders written before these arguments existed ran with their defaults.
             had.putIfAbsent("opponent", ExperimentConfig.DEFAULT_OPPONENT);
             had.putIfAbsent("ladder", "false");
+            // A whole experiment records no shard.
+            had.putIfAbsent("shard", "none");
         }
+        wanted.putIfAbsent("shard", "none");
         String damaged = !have.startsWith("# qsoccer experiment\n") ? "its first line is not \"# qsoccer experiment\""
                 : had == null ? "a line is not key=value"
                 : !had.keySet().equals(wanted.keySet()) ? "it has the keys " + had.keySet() + ", expected " + wanted.keySet()
@@ -102,7 +105,7 @@ final class RecordedArguments {
     private static Object argumentValue(String key, String v) {
         try {
             return switch (key) {
-                case "variants" -> v;
+                case "variants", "shard" -> v;
                 case "opponent" -> opponent(v);
                 case "ladder" -> v.equals("true") || v.equals("false") ? v : null;
                 case "minutes" -> Double.valueOf(Numbers.decimal(v.strip()) + 0.0);
