@@ -1,6 +1,7 @@
 package qsoccer.cli;
 
 import java.io.IOException;
+import java.math.BigInteger;
 import java.nio.file.Files;
 import java.nio.file.Path;
 import java.util.ArrayList;
@@ -98,26 +99,26 @@ final class Options {
         return positional;
     }
 
-    /** A whole number in [min, max]. */
+    /**
+     * A whole number in [min, max]. One too large for any range (a 20-digit seed) is still a
+     * whole number, and is refused as out of range, not as no number.
+     */
     long integer(String name, long dflt, long min, long max) {
         String v = values.get(name);
         if (v == null) {
             return dflt;
         }
-        long n;
+        String t = v.trim();
+        BigInteger n;
         try {
-            // Long.parseLong takes any script's digits (a full-width 5); a number here is ASCII.
-            if (!v.trim().chars().allMatch(c -> c < 128)) {
-                throw new NumberFormatException(v);
-            }
-            n = Long.parseLong(v.trim());
+            n = Numbers.whole(t);
         } catch (NumberFormatException e) {
             throw new BadInputException("--" + name + ": expected a whole number, got \"" + v + "\"");
         }
-        if (n < min || n > max) {
-            throw new BadInputException("--" + name + ": must be between " + min + " and " + max + ", got " + n);
+        if (n.compareTo(BigInteger.valueOf(min)) < 0 || n.compareTo(BigInteger.valueOf(max)) > 0) {
+            throw new BadInputException("--" + name + ": " + t + " is out of range (" + min + " to " + max + ")");
         }
-        return n;
+        return n.longValueExact();
     }
 
     /** A finite number in (0, max]. */

@@ -1,8 +1,10 @@
 package qsoccer.cli;
 
+import java.math.BigInteger;
 import java.nio.file.Path;
 
 import qsoccer.io.BadInputException;
+import qsoccer.io.Numbers;
 import qsoccer.match.Side;
 import qsoccer.replay.MatchInfo;
 import qsoccer.replay.Replay;
@@ -33,16 +35,21 @@ final class ReplayFiles {
     static int player(MatchInfo info, String option, String label) {
         String[] parts = label.split("-", 2);
         if (parts.length == 2 && (parts[0].equals("home") || parts[0].equals("away"))) {
+            BigInteger number = null;
             try {
-                int number = Integer.parseInt(parts[1]);
-                int i = info.indexOf(parts[0].equals("home") ? Side.HOME : Side.AWAY, number);
+                number = Numbers.whole(parts[1]);
+            } catch (NumberFormatException e) {
+                // Falls through to the general message.
+            }
+            if (number != null) {
+                // A shirt number too large for any sheet is still a number, just no player's.
+                int i = number.bitLength() < 32 ? info.indexOf(parts[0].equals("home") ? Side.HOME : Side.AWAY,
+                        number.intValue()) : -1;
                 if (i >= 0) {
                     return i;
                 }
                 throw new BadInputException("--" + option + ": " + label + ": no number " + number + " in the "
                         + parts[0] + " team");
-            } catch (NumberFormatException e) {
-                // Falls through to the general message.
             }
         }
         throw new BadInputException("--" + option + ": expected a player like home-7 or away-1, got \"" + label + "\"");

@@ -200,6 +200,9 @@ class ReplayCommandsTest {
         MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "3", "--out", png, "--width", "5"), "--width");
         MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "3", "--out", png, "--player", "home-77"),
                 "home-77");
+        // A shirt number too large for any sheet is no player's, not "no player label".
+        MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "3", "--out", png, "--player",
+                "home-99999999999"), "--player: home-99999999999: no number 99999999999 in the home team");
         MatchCommandTest.expectUserError(CliRunner.run("render", f, "--at", "3", "--out", "f.jpg"),
                 "--out: f.jpg names a .jpg file; the picture is a PNG (name it .png)");
         MatchCommandTest.expectUserError(CliRunner.run("match", "--home-sheet", ""), "--home-sheet: empty file name");
