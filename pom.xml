@@ -78,6 +78,8 @@
           <archive>
             <manifest>
               <mainClass>qsoccer.cli.Main</mainClass>
+              <!-- Implementation-Version, the version that "qsoccer version" prints. -->
+              <addDefaultImplementationEntries>true</addDefaultImplementationEntries>
             </manifest>
           </archive>
         </configuration>

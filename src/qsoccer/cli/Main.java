@@ -39,6 +39,14 @@ public final class Main {
             usage(out);
             return 0;
         }
+        if (args[0].equals("--version") || args[0].equals("version")) {
+            if (args.length > 1) {
+                err.println(Messages.oneLine("qsoccer: unexpected argument \"" + args[1] + "\" after " + args[0]));
+                return 2;
+            }
+            out.println("qsoccer " + version());
+            return 0;
+        }
         Command cmd = null;
         for (Command c : commands()) {
             if (c.name().equals(args[0])) {
@@ -103,6 +111,15 @@ public final class Main {
         });
     }
 
+    /**
+     * The version the jar's manifest gives (Implementation-Version, from the pom), or, run from
+     * compiled classes without a jar, a word that says so.
+     */
+    static String version() {
+        String v = Main.class.getPackage().getImplementationVersion();
+        return v != null && !v.isBlank() ? v : "(unknown version: not run from the jar)";
+    }
+
     private static List<String> names() {
         return commands().stream().map(Command::name).toList();
     }
@@ -115,7 +132,7 @@ public final class Main {
             out.printf("  %-11s %s%n", c.name(), c.summary());
         }
         out.println();
-        out.println("Each command takes --help.");
+        out.println("Each command takes --help; qsoccer --version prints the version.");
         out.println(QUIET_NOTE);
     }
 }

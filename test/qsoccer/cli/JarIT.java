@@ -67,6 +67,20 @@ class JarIT {
     }
 
     @Test
+    void versionIsTheJarsManifestsWhichIsThePoms() throws Exception {
+        String pom = Files.readString(Path.of("pom.xml"));
+        java.util.regex.Matcher m = java.util.regex.Pattern
+                .compile("<artifactId>qsoccer</artifactId>\\s*<version>([^<]+)</version>").matcher(pom);
+        assertTrue(m.find(), "the pom's version");
+        for (String word : new String[] {"--version", "version"}) {
+            Result r = jar(word);
+            assertEquals(0, r.code, r.err);
+            assertEquals("qsoccer " + m.group(1) + "\n", r.out.replace("\r\n", "\n"));
+            assertEquals("", r.err);
+        }
+    }
+
+    @Test
     void userErrorIsOneLineAndExitTwo() throws Exception {
         Result r = jar("match", "--minutes", "ten");
         assertEquals(2, r.code);

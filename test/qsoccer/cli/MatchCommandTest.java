@@ -36,6 +36,22 @@ class MatchCommandTest {
     }
 
     @Test
+    void versionIsOneLineAndTheHelpSaysHowToAsk() {
+        // Run from compiled classes there is no jar manifest (JarIT checks the jar's version).
+        for (String word : new String[] {"--version", "version"}) {
+            CliRunner r = CliRunner.run(word);
+            assertEquals(0, r.code, r.err);
+            assertEquals("qsoccer " + Main.version() + "\n", r.out.replace("\r\n", "\n"));
+            assertEquals("", r.err);
+        }
+        assertTrue(Main.version().contains("not run from the jar"), Main.version());
+        assertTrue(CliRunner.run("--help").out.contains("qsoccer --version"));
+        CliRunner extra = CliRunner.run("--version", "match");
+        assertEquals(2, extra.code);
+        assertTrue(extra.oneErrorLine(), extra.err);
+    }
+
+    @Test
     void aValueWithANewlineStillGivesOneLine() {
         CliRunner r = CliRunner.run("match", "--seed", "1\n2");
         assertEquals(2, r.code);
