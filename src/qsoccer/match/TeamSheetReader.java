@@ -17,6 +17,7 @@ import java.util.regex.Pattern;
 
 import qsoccer.io.BadInputException;
 import qsoccer.io.Messages;
+import qsoccer.io.Utf8;
 
 /**
  * Parses a team sheet CSV ({@code number,name,role,} then the 23 skills in Table 4-2 order), refusing
@@ -65,10 +66,30 @@ public final class TeamSheetReader {
         } catch (AccessDeniedException e) {
             throw new BadInputException(source + ": cannot read, permission denied");
         } catch (CharacterCodingException e) {
-            throw new BadInputException(source + ": not UTF-8 text");
+            throw notUtf8(file, source);
         } catch (IOException e) {
             throw new BadInputException(source + ": cannot read: " + Messages.oneLine(String.valueOf(e.getMessage())));
         }
+    }
+
+    /**
+     * The refusal of a sheet that is not UTF-8, naming the line, the column and the character of
+     * the first bad byte (a name typed in a Latin-1 editor, say), where the fix goes.
+     */
+    private static BadInputException notUtf8(Path file, String source) {
+        Utf8.BadSequence bad;
+        try {
+            bad = Utf8.firstBad(file, ',');
+        } catch (IOException e) {
+            bad = null; // read once already: the plain message will do
+        }
+        if (bad == null) {
+            return new BadInputException(source + ": not UTF-8 text");
+        }
+        String column = bad.field() < COLUMNS ? column(bad.field()) : "column " + (bad.field() + 1);
+        return new BadInputException(source + ":" + bad.line() + ": " + column + ": not UTF-8 text ("
+                + (bad.bytes().contains(" ") ? "bytes " : "byte ") + bad.bytes() + " at character " + bad.character()
+                + " of the line); save the sheet as UTF-8");
     }
 
     /**

@@ -259,7 +259,31 @@ class TeamSheetReaderTest {
         lines.set(2, lines.get(2).replace("Baker", "B\u00e4ker"));
         Files.write(p, String.join("\n", lines).getBytes(StandardCharsets.ISO_8859_1));
         BadInputException e = assertThrows(BadInputException.class, () -> TeamSheet.load(p));
-        assertEquals(p + ": not UTF-8 text", e.getMessage());
+        // Line 3 of the file, the name column, the fourth character of the line ("2,B" before it).
+        int at = lines.get(2).indexOf("B\u00e4ker") + 2;
+        assertEquals(p + ":3: column 2 (name): not UTF-8 text (byte 0xE4 at character " + at
+                + " of the line); save the sheet as UTF-8", e.getMessage());
+    }
+
+    @Test
+    void notUtf8CountsLinesAsTheReaderDoesAndNamesASequenceCutShort() throws IOException {
+        // A byte-order mark, CR LF line ends, a comment and a blank line before it; then a
+        // three-byte sequence of which only two bytes are there, in the role column.
+        Path p = dir.resolve("cut.csv");
+        List<String> lines = goodLines();
+        byte[] head = ("\uFEFF# a comment\r\n\r\n" + String.join("\r\n", lines.subList(0, 4)) + "\r\n")
+                .getBytes(StandardCharsets.UTF_8);
+        String row = lines.get(4);
+        int role = row.indexOf(',', row.indexOf(',') + 1) + 1;
+        byte[] bad = (row.substring(0, role)).getBytes(StandardCharsets.UTF_8);
+        java.io.ByteArrayOutputStream b = new java.io.ByteArrayOutputStream();
+        b.write(head);
+        b.write(bad);
+        b.write(new byte[] {(byte) 0xE2, (byte) 0x82, ','});
+        Files.write(p, b.toByteArray());
+        BadInputException e = assertThrows(BadInputException.class, () -> TeamSheet.load(p));
+        assertEquals(p + ":7: column 3 (role): not UTF-8 text (bytes 0xE2 0x82 at character " + (role + 1)
+                + " of the line); save the sheet as UTF-8", e.getMessage());
     }
 
     @Test
