@@ -96,6 +96,29 @@ final class TrainCommand implements Command {
         }
     }
 
+    /** The variant a manifest names, or null if it names none that reads (the load then says what is wrong). */
+    private static Variant savedVariant(ModelFolder.Header h) {
+        try {
+            return Variant.parse(h.variant());
+        } catch (BadInputException e) {
+            return null;
+        }
+    }
+
+    /** Refuses to continue a model of another variant, or of another seed than one given. */
+    private static void requireContinuable(Path dir, Variant variant, boolean seedGiven, long seed, Variant saved,
+                                           long savedSeed) {
+        if (!saved.equals(variant)) {
+            throw new BadInputException("--model: " + dir + " holds a " + saved.name() + " model, not " + variant.name());
+        }
+        // A continued run keeps the model's seed (its matches' seeds follow from it and the
+        // matches trained), so that 6 + 6 matches in lockstep are 12 in one run.
+        if (seedGiven && seed != savedSeed) {
+            throw new BadInputException("--seed: " + dir + " was trained with --seed " + savedSeed
+                    + ", and a continued run keeps it; give --seed " + savedSeed + " or leave it out");
+        }
+    }
+
     private int train(Options o, Variant variant, int matches, long seed, double minutes, Path dir,
                       PrintStream out, PrintStream err) {
         TeamSheet home = TeamSheet.defaultHome();
@@ -107,17 +130,17 @@ final class TrainCommand implements Command {
         }
         LearningTeam team;
         if (Files.isRegularFile(dir.resolve(ModelFolder.MANIFEST))) {
+            // The manifest alone says whether this run may continue the model: a wrong variant or
+            // seed is refused now, not after the seconds that loading the experience takes.
+            ModelFolder.Header h = ModelFolder.header(dir);
+            if (h != null) {
+                Variant saved = savedVariant(h);
+                if (saved != null) {
+                    requireContinuable(dir, variant, o.has("seed"), seed, saved, h.seed());
+                }
+            }
             team = ModelFolder.load(dir, home);
-            if (!team.variant().equals(variant)) {
-                throw new BadInputException("--model: " + dir + " holds a " + team.variant().name()
-                        + " model, not " + variant.name());
-            }
-            // A continued run keeps the model's seed (its matches' seeds follow from it and the
-            // matches trained), so that 6 + 6 matches in lockstep are 12 in one run.
-            if (o.has("seed") && seed != team.seed()) {
-                throw new BadInputException("--seed: " + dir + " was trained with --seed " + team.seed()
-                        + ", and a continued run keeps it; give --seed " + team.seed() + " or leave it out");
-            }
+            requireContinuable(dir, variant, o.has("seed"), seed, team.variant(), team.seed());
         } else {
             team = new LearningTeam(variant, home, seed);
         }

@@ -176,6 +176,23 @@ class LearningCommandsTest {
     }
 
     @Test
+    void aContinuedTrainOfAnotherVariantOrSeedIsRefusedFromTheManifestWithoutLoading() throws IOException {
+        Path m = tmp.resolve("plain-model");
+        CliRunner t = CliRunner.run("train", "--variant", "plain", "--matches", "1", "--minutes", "0.25", "--model",
+                m.toString(), "--quiet");
+        assertEquals(0, t.code, t.err);
+        // An experience file that would not load: the refusals below come before any load would.
+        Files.writeString(m.resolve("experience-9.csv"), "not an experience file\n");
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "proposed", "--matches", "1",
+                "--model", m.toString()), "--model: " + m + " holds a plain model, not proposed");
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "1", "--seed", "2",
+                "--model", m.toString()), "--seed: " + m + " was trained with --seed 1");
+        // The same variant and seed do load it, and find the damage.
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "1",
+                "--model", m.toString(), "--quiet"), "experience-9.csv");
+    }
+
+    @Test
     void trainRefusesAFolderOfOtherFiles() throws IOException {
         Path sheets = Files.createDirectories(tmp.resolve("sheets"));
         Files.writeString(sheets.resolve("home.csv"), "keep me\n");
