@@ -9,8 +9,9 @@ import qsoccer.io.Messages;
 
 /** Entry point of {@code java -jar qsoccer.jar <command> [options]}. */
 public final class Main {
-    private static final String QUIET_NOTE = "Every command also takes --quiet: no progress line on stderr (train and\n"
-            + "experiment show one while stderr is a terminal; the others have none).";
+    private static final String QUIET_NOTE = "Every command also takes --quiet: no progress on stderr (train and\n"
+            + "experiment show a line redrawn in place in a terminal, and otherwise a line per\n"
+            + "finished match or block and at least one every 30 s; the others have none).";
 
     private Main() {}
 

@@ -41,7 +41,8 @@ final class TrainCommand implements Command {
             With a network, each retraining runs while the next match is played, which
             plays the networks of the retraining before; the saved model has the newest,
             and the first match of a continued run plays them, so training in two runs
-            differs from training in one (with --lockstep it does not).
+            differs from training in one (with --lockstep it does not). The model is saved
+            after the last match: a run stopped before (Ctrl-C) leaves DIR as it was.
 
               --variant V   proposed, decomposition, transfer, plain, or switches joined
                             by '+': decompose, transfer, network (e.g. decompose+network)
@@ -121,6 +122,17 @@ final class TrainCommand implements Command {
 
     private int train(Options o, Variant variant, int matches, long seed, double minutes, Path dir,
                       PrintStream out, PrintStream err) {
+        Progress progress = new Progress(err, o.flag("quiet"));
+        try {
+            return train(o, variant, matches, seed, minutes, dir, out, progress);
+        } finally {
+            // Also when the run fails: the interruption message is for an interruption only.
+            progress.done();
+        }
+    }
+
+    private int train(Options o, Variant variant, int matches, long seed, double minutes, Path dir,
+                      PrintStream out, Progress progress) {
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         ModelFolder.recover(dir);
@@ -139,10 +151,18 @@ final class TrainCommand implements Command {
                     requireContinuable(dir, variant, o.has("seed"), seed, saved, h.seed());
                 }
             }
+            progress.onInterrupt("interrupted: " + dir + " holds its model as it was, unchanged");
+            progress.show("train " + variant.name() + ": loading the model in " + dir, 0);
             team = ModelFolder.load(dir, home);
             requireContinuable(dir, variant, o.has("seed"), seed, team.variant(), team.seed());
+            // Nothing is saved before the last match: the model stays as it was until then.
+            progress.onInterrupt("interrupted: " + dir + " holds its model as it was before this run ("
+                    + team.matchesTrained() + " matches trained; train saves only after its last match);"
+                    + " run the same command again to train from there");
         } else {
             team = new LearningTeam(variant, home, seed);
+            progress.onInterrupt("interrupted: no model was saved in " + dir + " (train saves only after its last"
+                    + " match); run the same command again to start over");
         }
         // Overlapped, one core plays the next match while the others retrain (LearningTeam.afterMatch).
         boolean lockstep = o.flag("lockstep");
@@ -150,7 +170,6 @@ final class TrainCommand implements Command {
         int threads = (int) o.integer("threads", lockstep ? cores : Math.max(1, cores - 1), 1, 1024);
         team.retrainThreads(threads);
         team.overlapRetraining(!lockstep);
-        Progress progress = new Progress(err, o.flag("quiet"));
         int gf = 0;
         int ga = 0;
         long simNanos = 0;
@@ -163,15 +182,22 @@ final class TrainCommand implements Command {
             simNanos += r.simNanos();
             learnNanos += r.learnNanos();
             if (progress.on()) {
-                progress.show(String.format(Locale.ROOT, "train %s: match %d/%d, goals %d-%d, knowledge %d",
+                progress.milestone(String.format(Locale.ROOT, "train %s: match %d/%d, goals %d-%d, knowledge %d",
                         variant.name(), m + 1, matches, gf, ga, team.knowledge()), (m + 1.0) / matches);
             }
         }
-        progress.done();
+        if (progress.on() && variant.network()) {
+            progress.show("train " + variant.name() + ": finishing the networks' last retraining, then saving", 1);
+        }
         long t0 = System.nanoTime();
         team.finishRetraining();
         learnNanos += System.nanoTime() - t0;
+        // The save replaces the model as a whole (ModelFolder.save): stopped, it leaves one or the other.
+        progress.onInterrupt("interrupted while saving: " + dir + " holds either the model from before this run or"
+                + " the new one, whole (the next command that reads it finishes the save); its manifest's"
+                + " matches_trained says which");
         Options.writing("model", () -> ModelFolder.save(team, dir));
+        progress.done();
         out.printf(Locale.ROOT, "trained %s for %d %s (%d in all): goals %d-%d, knowledge %d, training set %d%n",
                 variant.name(), matches, matches == 1 ? "match" : "matches", team.matchesTrained(), gf, ga,
                 team.knowledge(), team.trainingSetSize());

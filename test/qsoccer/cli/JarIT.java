@@ -81,6 +81,29 @@ class JarIT {
     }
 
     @Test
+    void anInterruptedTrainSaysWhatItLeaves() throws Exception {
+        Path jar = Path.of("target/qsoccer.jar").toAbsolutePath();
+        Path err = tmp.resolve("train-err.txt");
+        Process p = new ProcessBuilder(Path.of(System.getProperty("java.home"), "bin", "java").toString(), "-jar",
+                jar.toString(), "train", "--variant", "plain", "--matches", "500", "--minutes", "1", "--model", "m")
+                .directory(tmp.toFile()).redirectOutput(tmp.resolve("train-out.txt").toFile())
+                .redirectError(err.toFile()).start();
+        // Stopped (SIGTERM) once it has logged a finished match.
+        long deadline = System.nanoTime() + 60_000_000_000L;
+        while (!Files.readString(err).contains("progress: ") && System.nanoTime() < deadline && p.isAlive()) {
+            Thread.sleep(50);
+        }
+        p.destroy();
+        assertTrue(p.waitFor(60, TimeUnit.SECONDS), "stopped");
+        assertEquals(143, p.exitValue(), "killed by SIGTERM");
+        List<String> lines = Files.readAllLines(err);
+        assertTrue(lines.get(0).startsWith("progress: 0% done, "), lines.get(0));
+        assertEquals("interrupted: no model was saved in m (train saves only after its last match); run the same"
+                + " command again to start over", lines.get(lines.size() - 1));
+        assertTrue(Files.notExists(tmp.resolve("m").resolve("manifest.properties")), "as it says");
+    }
+
+    @Test
     void userErrorIsOneLineAndExitTwo() throws Exception {
         Result r = jar("match", "--minutes", "ten");
         assertEquals(2, r.code);

@@ -176,6 +176,26 @@ class LearningCommandsTest {
     }
 
     @Test
+    void trainLogsALinePerMatchWhenStderrIsNoTerminalAndNoneWhenQuiet() {
+        Path m = tmp.resolve("logged");
+        CliRunner t = CliRunner.run("train", "--variant", "plain", "--matches", "2", "--minutes", "0.25", "--model",
+                m.toString());
+        assertEquals(0, t.code, t.err);
+        List<String> lines = t.err.lines().toList();
+        assertEquals(2, lines.size(), t.err);
+        // After the first match, no estimate yet: its pace is measured from there.
+        assertTrue(lines.get(0).matches("progress: 50% done, \\d+ s elapsed, time left not known yet: train plain: match 1/2,"
+                + " goals \\d+-\\d+, knowledge \\d+"), lines.get(0));
+        assertTrue(lines.get(1).matches("progress: 100% done, \\d+ s elapsed, finishing: train plain: match 2/2, .*"),
+                lines.get(1));
+        assertFalse(t.err.contains("interrupted"), "a run that ends says nothing of an interruption");
+        CliRunner q = CliRunner.run("train", "--variant", "plain", "--matches", "1", "--minutes", "0.25", "--model",
+                m.toString(), "--quiet");
+        assertEquals(0, q.code, q.err);
+        assertEquals("", q.err);
+    }
+
+    @Test
     void aContinuedTrainOfAnotherVariantOrSeedIsRefusedFromTheManifestWithoutLoading() throws IOException {
         Path m = tmp.resolve("plain-model");
         CliRunner t = CliRunner.run("train", "--variant", "plain", "--matches", "1", "--minutes", "0.25", "--model",
