@@ -122,6 +122,21 @@ class ProgressTest {
     }
 
     @Test
+    void theHeartbeatThreadKeepsThePaceWithoutReports() throws InterruptedException {
+        java.util.concurrent.atomic.AtomicLong clock = new java.util.concurrent.atomic.AtomicLong();
+        Progress p = new Progress(err, Progress.Mode.LINES, clock::get, true, 80);
+        p.show("loading a large model", 0);
+        clock.addAndGet(31_000_000_000L);
+        long deadline = System.nanoTime() + 10_000_000_000L;
+        while (text().isEmpty() && System.nanoTime() < deadline) {
+            Thread.sleep(50); // the thread looks once a second
+        }
+        p.done();
+        assertEquals("progress: 0% done, 31 s elapsed, time left not known yet: loading a large model\n",
+                text().replace("\r\n", "\n"));
+    }
+
+    @Test
     void quietShowsNothing() {
         Progress p = progress(Progress.Mode.OFF);
         assertFalse(p.on());
