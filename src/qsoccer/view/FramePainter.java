@@ -311,34 +311,68 @@ public final class FramePainter {
         g.drawString(label, s.x + (s.width - fm.stringWidth(label)) / 2, s.y + fm.getAscent() + 1);
     }
 
+    /**
+     * The scoreboard's left part, piece by piece: each team's name in its colour with what plays
+     * it ({@code home (learned network)  0 - 3  away (rule)}), so that the learner and the rule
+     * team can be told apart without clicking a player. Without labels, the names and score alone.
+     */
+    static List<String> scoreParts(MatchInfo info, Frame f, boolean labels) {
+        String home = labels ? TeamLabels.of(info, Side.HOME) : "";
+        String away = labels ? TeamLabels.of(info, Side.AWAY) : "";
+        return List.of(info.home().name(), home.isEmpty() ? "" : " (" + home + ")",
+                "  " + f.homeGoals + " - " + f.awayGoals + "  ", info.away().name(), away.isEmpty() ? "" : " (" + away + ")");
+    }
+
+    // The parts' colours and whether each is a label (in the plain face).
+    private static final Color[] PART_COLOURS = {Palette.HOME, Palette.DIM_TEXT, Palette.TEXT, Palette.AWAY, Palette.DIM_TEXT};
+    private static final boolean[] PART_IS_LABEL = {false, true, false, false, true};
+
+    private static int partsWidth(Graphics2D g, Font font, List<String> parts) {
+        int w = 0;
+        for (int i = 0; i < parts.size(); i++) {
+            w += g.getFontMetrics(PART_IS_LABEL[i] ? font.deriveFont(Font.PLAIN) : font).stringWidth(parts.get(i));
+        }
+        return w;
+    }
+
     private static void scoreboard(Graphics2D g, Viewport v, MatchInfo info, Frame f, String status) {
         int top = v.top();
         g.setColor(Palette.SCOREBOARD);
         g.fillRect(0, 0, v.width(), top);
-        String score = info.home().name() + "  " + f.homeGoals + " - " + f.awayGoals + "  " + info.away().name();
         String clock = Clock.format(f.time) + "  " + Clock.period(info, f.time);
-        // The three parts side by side with room between them: a narrow window gets a smaller
-        // font, and if even the smallest does not fit, no status (the window's own bar has it).
-        Font font = new Font(Font.SANS_SERIF, Font.BOLD, Math.max(11, top - 10));
-        boolean withStatus = status != null && !status.isEmpty();
-        for (int size = font.getSize(); ; size--) {
-            font = font.deriveFont((float) size);
-            FontMetrics m = g.getFontMetrics(font);
-            int half = Math.max(m.stringWidth(score) + 8,
-                    withStatus ? g.getFontMetrics(font.deriveFont(Font.PLAIN)).stringWidth(status) + 8 : 0);
-            if (m.stringWidth(clock) + 2 * (half + 12) <= v.width()) {
-                break;
-            }
-            if (size <= 9) {
-                withStatus = false;
-                break;
+        // The three parts side by side, the clock centred: a narrow window gets a smaller font;
+        // where even a small one does not fit, first no status (the window's own bar has it),
+        // then the clock beside the score instead of centred, then no labels but the status
+        // (the inspector has each player's policy), then neither.
+        Font start = new Font(Font.SANS_SERIF, Font.BOLD, Math.max(11, top - 10));
+        Font font = start;
+        boolean hasStatus = status != null && !status.isEmpty();
+        boolean withStatus = hasStatus;
+        List<String> parts = null;
+        boolean fitted = false;
+        // Per attempt: labels, status, clock centred, and the smallest font size to try.
+        int[][] attempts = {{1, 1, 1, 12}, {1, 0, 1, 10}, {1, 0, 0, 9}, {0, 1, 1, 9}, {0, 0, 0, 9}};
+        for (int a = 0; a < attempts.length && !fitted; a++) {
+            parts = scoreParts(info, f, attempts[a][0] == 1);
+            withStatus = hasStatus && attempts[a][1] == 1;
+            boolean centred = attempts[a][2] == 1;
+            for (int size = start.getSize(); size >= attempts[a][3]; size--) {
+                font = start.deriveFont((float) size);
+                int clockWidth = g.getFontMetrics(font).stringWidth(clock);
+                int score = partsWidth(g, font, parts);
+                int half = Math.max(score + 8,
+                        withStatus ? g.getFontMetrics(font.deriveFont(Font.PLAIN)).stringWidth(status) + 8 : 0);
+                if (centred ? clockWidth + 2 * (half + 12) <= v.width() : clockWidth + score + 26 <= v.width()) {
+                    fitted = true;
+                    break;
+                }
             }
         }
         // Smaller still (a render of 200 x 150): the clock without its period beside the score,
         // down to 7 px, so that it does not run over the score.
         for (int size = font.getSize(); size >= 7; size--) {
             FontMetrics m = g.getFontMetrics(font.deriveFont((float) size));
-            if (m.stringWidth(clock) + m.stringWidth(score) + 26 <= v.width()) {
+            if (m.stringWidth(clock) + partsWidth(g, font.deriveFont((float) size), parts) + 26 <= v.width()) {
                 break;
             }
             clock = Clock.format(f.time);
@@ -348,9 +382,12 @@ public final class FramePainter {
         FontMetrics fm = g.getFontMetrics();
         int base = (top + fm.getAscent() - fm.getDescent()) / 2;
         int x = 8;
-        x = text(g, info.home().name(), x, base, Palette.HOME);
-        x = text(g, "  " + f.homeGoals + " - " + f.awayGoals + "  ", x, base, Palette.TEXT);
-        int scoreEnd = text(g, info.away().name(), x, base, Palette.AWAY);
+        for (int i = 0; i < parts.size(); i++) {
+            g.setFont(PART_IS_LABEL[i] ? font.deriveFont(Font.PLAIN) : font);
+            x = text(g, parts.get(i), x, base, PART_COLOURS[i]);
+        }
+        int scoreEnd = x;
+        g.setFont(font);
         g.setColor(Palette.TEXT);
         // Centred where there is room; else at the right, clear of the score.
         int cx = (v.width() - fm.stringWidth(clock)) / 2;

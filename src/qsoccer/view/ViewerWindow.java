@@ -147,6 +147,17 @@ public final class ViewerWindow {
         frame.setLocationByPlatform(true);
 
         timer = new Timer(TICK_MS, e -> tick());
+        // The keys act wherever the focus is in the window (bindKeys), but only once something in
+        // it holds the focus: the pitch takes it whenever the window gains it with no owner, so
+        // that no click is needed first, whatever the window manager does.
+        frame.addWindowFocusListener(new WindowAdapter() {
+            @Override
+            public void windowGainedFocus(WindowEvent e) {
+                if (frame.getFocusOwner() == null) {
+                    pitch.requestFocusInWindow();
+                }
+            }
+        });
         frame.addWindowListener(new WindowAdapter() {
             @Override
             public void windowClosed(WindowEvent e) {
@@ -162,6 +173,8 @@ public final class ViewerWindow {
     public static ViewerWindow open(FrameSource source, String title) {
         ViewerWindow w = new ViewerWindow(source, title);
         w.frame.setVisible(true);
+        w.frame.toFront();
+        w.pitch.requestFocusInWindow();
         w.lastNanos = System.nanoTime();
         w.timer.start();
         return w;

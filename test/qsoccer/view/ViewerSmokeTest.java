@@ -140,6 +140,31 @@ class ViewerSmokeTest {
     }
 
     @Test
+    void theKeysWorkFromTheStartWithoutAClick() throws Exception {
+        assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
+        ViewerWindow w = onEdt(() -> ViewerWindow.open(Matches.recorded(3, 1), "qsoccer keys test"));
+        try {
+            waitFor(() -> onEdt(() -> w.frame().isShowing() && w.pitch().getWidth() > 100));
+            // The pitch holds the keyboard focus as soon as the window does, so that a key
+            // pressed at once reaches the window's bindings.
+            waitFor(() -> onEdt(() -> !w.frame().isFocused()
+                    || java.awt.KeyboardFocusManager.getCurrentKeyboardFocusManager().getFocusOwner() == w.pitch()));
+            assumeFalse(!onEdt(w.frame()::isFocused), "the display gave the window no focus");
+            // A real key press, through the display, not an event handed to the pitch.
+            java.awt.Robot robot = new java.awt.Robot();
+            robot.setAutoDelay(20);
+            robot.keyPress(KeyEvent.VK_SPACE);
+            robot.keyRelease(KeyEvent.VK_SPACE);
+            waitFor(() -> onEdt(w.playback()::playing));
+        } finally {
+            onEdt(() -> {
+                w.dispose();
+                return null;
+            });
+        }
+    }
+
+    @Test
     void aLiveMatchPlaysInTheWindow() throws Exception {
         assumeFalse(GraphicsEnvironment.isHeadless(), "no display");
         LiveMatch live = new LiveMatch(Matches.sim(5, 1), 5).start();
