@@ -128,9 +128,19 @@ final class ExperimentCommand implements Command {
                 ExperimentRunner.requireWritableFile(dir.resolve(f));
             }
         }
-        ExperimentRunner runner = new ExperimentRunner(c, shard, dir, threads, progress::show, Recorder::record);
-        List<ResultRow> rows = runner.run();
-        progress.done();
+        progress.onInterrupt(ExperimentProgress.interruptMessage(dir));
+        ExperimentRunner runner = new ExperimentRunner(c, shard, dir, threads, new ExperimentProgress(progress),
+                Recorder::record);
+        List<ResultRow> rows;
+        try {
+            rows = runner.run();
+            if (shard == null) {
+                finish(c, rows, dir, out);
+            }
+        } finally {
+            // Also on failure: the interruption line is for an interruption only.
+            progress.done();
+        }
         if (shard != null) {
             out.printf(Locale.ROOT, "shard %s: %s in %s (%.0f s); when every shard is done, merge them with%n"
                     + "  experiment --merge --out DIR SHARD_DIR...%n", shard, runner.jobCount() == 0
@@ -139,7 +149,6 @@ final class ExperimentCommand implements Command {
                     progress.elapsed());
             return 0;
         }
-        finish(c, rows, dir, out);
         out.printf(Locale.ROOT, "results in %s (%.0f s)%n", dir, progress.elapsed());
         return 0;
     }

@@ -9,8 +9,9 @@ import qsoccer.io.Messages;
 
 /** Entry point of {@code java -jar qsoccer.jar <command> [options]}. */
 public final class Main {
-    private static final String QUIET_NOTE = "Every command also takes --quiet: no progress line on stderr (train and\n"
-            + "experiment show one while stderr is a terminal; the others have none).";
+    private static final String QUIET_NOTE = "Every command also takes --quiet: no progress on stderr (train and\n"
+            + "experiment show a line redrawn in place in a terminal, and otherwise a line per\n"
+            + "finished match or block and at least one every 30 s; the others have none).";
 
     private Main() {}
 
@@ -37,6 +38,14 @@ public final class Main {
         }
         if (args[0].equals("--help") || args[0].equals("-h") || args[0].equals("help")) {
             usage(out);
+            return 0;
+        }
+        if (args[0].equals("--version") || args[0].equals("version")) {
+            if (args.length > 1) {
+                err.println(Messages.oneLine("qsoccer: unexpected argument \"" + args[1] + "\" after " + args[0]));
+                return 2;
+            }
+            out.println("qsoccer " + version());
             return 0;
         }
         Command cmd = null;
@@ -103,6 +112,15 @@ public final class Main {
         });
     }
 
+    /**
+     * The version the jar's manifest gives (Implementation-Version, from the pom), or, run from
+     * compiled classes without a jar, a word that says so.
+     */
+    static String version() {
+        String v = Main.class.getPackage().getImplementationVersion();
+        return v != null && !v.isBlank() ? v : "(unknown version: not run from the jar)";
+    }
+
     private static List<String> names() {
         return commands().stream().map(Command::name).toList();
     }
@@ -115,7 +133,7 @@ public final class Main {
             out.printf("  %-11s %s%n", c.name(), c.summary());
         }
         out.println();
-        out.println("Each command takes --help.");
+        out.println("Each command takes --help; qsoccer --version prints the version.");
         out.println(QUIET_NOTE);
     }
 }

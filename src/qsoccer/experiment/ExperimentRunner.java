@@ -42,6 +42,10 @@ public final class ExperimentRunner {
     @FunctionalInterface
     public interface ProgressListener {
         void progress(String what, double shareDone);
+
+        /** A line that stays, such as what a resumed run found done. */
+        default void note(String line) {
+        }
     }
 
     static final String ARGS_FILE = "experiment.properties";
@@ -107,6 +111,9 @@ public final class ExperimentRunner {
                 .toArray(String[]::new));
         checkOutputs();
         rows.addAll(readExistingRows());
+        if (!rows.isEmpty() && progress != null) {
+            progress.note(resumeNote());
+        }
         List<Job> jobs = new ArrayList<>();
         for (Shard.Job j : myJobs()) {
             Variant v = config.variants().stream().filter(x -> x.name().equals(j.team())).findFirst().orElse(null);
@@ -125,6 +132,24 @@ public final class ExperimentRunner {
         synchronized (rows) {
             return sorted(rows);
         }
+    }
+
+    /** What a resumed run found: its jobs done, and the results rows there of all it will write. */
+    private String resumeNote() {
+        int done = 0;
+        long expected = 0;
+        List<Shard.Job> mine = myJobs();
+        for (Shard.Job j : mine) {
+            int blocks = j.learns() ? config.blocks() : 1;
+            expected += (long) blocks * config.evaluationOpponents().size();
+            boolean all = true;
+            for (int b = j.learns() ? 1 : 0; b <= (j.learns() ? config.blocks() : 0); b++) {
+                all &= hasRows(j.team(), j.seed() + 1, b);
+            }
+            done += all ? 1 : 0;
+        }
+        return "resuming: " + done + " of " + mine.size() + " jobs done, " + rows.size() + " of " + expected
+                + " results rows in " + out;
     }
 
     /** The jobs this run plays: all of them, or its shard's. */

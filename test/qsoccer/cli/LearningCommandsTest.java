@@ -176,6 +176,43 @@ class LearningCommandsTest {
     }
 
     @Test
+    void trainLogsALinePerMatchWhenStderrIsNoTerminalAndNoneWhenQuiet() {
+        Path m = tmp.resolve("logged");
+        CliRunner t = CliRunner.run("train", "--variant", "plain", "--matches", "2", "--minutes", "0.25", "--model",
+                m.toString());
+        assertEquals(0, t.code, t.err);
+        List<String> lines = t.err.lines().toList();
+        assertEquals(2, lines.size(), t.err);
+        // After the first match, no estimate yet: its pace is measured from there.
+        assertTrue(lines.get(0).matches("progress: 50% done, \\d+ s elapsed, time left not known yet: train plain: match 1/2,"
+                + " goals \\d+-\\d+, knowledge \\d+"), lines.get(0));
+        assertTrue(lines.get(1).matches("progress: 100% done, \\d+ s elapsed, finishing: train plain: match 2/2, .*"),
+                lines.get(1));
+        assertFalse(t.err.contains("interrupted"), "a run that ends says nothing of an interruption");
+        CliRunner q = CliRunner.run("train", "--variant", "plain", "--matches", "1", "--minutes", "0.25", "--model",
+                m.toString(), "--quiet");
+        assertEquals(0, q.code, q.err);
+        assertEquals("", q.err);
+    }
+
+    @Test
+    void aContinuedTrainOfAnotherVariantOrSeedIsRefusedFromTheManifestWithoutLoading() throws IOException {
+        Path m = tmp.resolve("plain-model");
+        CliRunner t = CliRunner.run("train", "--variant", "plain", "--matches", "1", "--minutes", "0.25", "--model",
+                m.toString(), "--quiet");
+        assertEquals(0, t.code, t.err);
+        // An experience file that would not load: the refusals below come before any load would.
+        Files.writeString(m.resolve("experience-9.csv"), "not an experience file\n");
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "proposed", "--matches", "1",
+                "--model", m.toString()), "--model: " + m + " holds a plain model, not proposed");
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "1", "--seed", "2",
+                "--model", m.toString()), "--seed: " + m + " was trained with --seed 1");
+        // The same variant and seed do load it, and find the damage.
+        MatchCommandTest.expectUserError(CliRunner.run("train", "--variant", "plain", "--matches", "1",
+                "--model", m.toString(), "--quiet"), "experience-9.csv");
+    }
+
+    @Test
     void trainRefusesAFolderOfOtherFiles() throws IOException {
         Path sheets = Files.createDirectories(tmp.resolve("sheets"));
         Files.writeString(sheets.resolve("home.csv"), "keep me\n");
