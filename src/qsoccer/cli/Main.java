@@ -16,7 +16,7 @@ public final class Main {
 
     static List<Command> commands() {
         return List.of(new ExperimentCommand(), new MatchCommand(), new TrainCommand(), new EvaluateCommand(), new ViewCommand(),
-                new WatchCommand(), new RenderCommand(), new ExportCommand(), new BenchCommand());
+                new WatchCommand(), new RenderCommand(), new ExportCommand(), new BenchCommand(), new ServeCommand());
     }
 
     public static void main(String[] args) {

@@ -66,13 +66,21 @@ public final class Recorder implements TickListener, DecisionListener, MatchList
         Recorder rec = new Recorder(r, interval, Match.DT);
         if (m.ticks() == 0) {
             // The match announces its first kick-off in its constructor, before anyone can listen.
-            r.addEvent(new MatchEvent(0, EventType.KICK_OFF, Side.HOME, homeKicker(m), -1, 0, true));
+            r.addEvent(firstKickOff(m));
         }
         rec.capture(m);
         sim.addMatchListener(rec);
         sim.addDecisionListener(rec);
         sim.addTickListener(rec);
         return rec;
+    }
+
+    /**
+     * The match's first kick-off, which it announces in its constructor, before anyone can listen:
+     * for those who join a match that has not started.
+     */
+    public static MatchEvent firstKickOff(Match m) {
+        return new MatchEvent(0, EventType.KICK_OFF, Side.HOME, homeKicker(m), -1, 0, true);
     }
 
     /** The home player standing on the centre spot at the first kick-off. */
