@@ -120,6 +120,7 @@ final class ServeCommand implements Command {
         ServeSession session = new ServeSession();
         LineReader lines = new LineReader(in);
         StringBuilder line = new StringBuilder(256);
+        Sender send = new Sender(out);
         while (!session.closed()) {
             int got;
             try {
@@ -138,20 +139,39 @@ final class ServeCommand implements Command {
                     response = session.handle(line.toString());
                 } catch (RuntimeException e) {
                     // A bug, not the request: say so on the protocol too, then stop (the match's state is unknown).
-                    out.print(ServeSession.error(Messages.oneLine("internal error: " + e)));
-                    out.print('\n');
-                    out.flush();
+                    send.line(ServeSession.error(Messages.oneLine("internal error: " + e)));
                     throw e;
                 }
             }
-            if (response != null) {
-                out.print(response);
-                out.print('\n');
-                out.flush();
-                if (out.checkError()) {
-                    return;
-                }
+            if (response != null && !send.line(response)) {
+                return;
             }
+        }
+    }
+
+    /** Writes response lines, each flushed at once: the client waits for it. */
+    private static final class Sender {
+        private final PrintStream out;
+        private byte[] bytes = new byte[8192];
+
+        Sender(PrintStream out) {
+            this.out = out;
+        }
+
+        /** Writes one line; false once the output cannot be written (the client has gone). */
+        boolean line(String text) {
+            int n = text.length();
+            if (bytes.length < n + 1) {
+                bytes = new byte[Math.max(n + 1, 2 * bytes.length)];
+            }
+            // Responses are ASCII (the JSON writer escapes the rest): a char is its byte.
+            for (int i = 0; i < n; i++) {
+                bytes[i] = (byte) text.charAt(i);
+            }
+            bytes[n] = '\n';
+            out.write(bytes, 0, n + 1);
+            out.flush();
+            return !out.checkError();
         }
     }
 

@@ -110,8 +110,13 @@ final class ServeRequests {
 
     /** A value as JSON for a message, cut to 60 characters. */
     static String shown(Object v) {
-        String t = Json.write(v);
-        return t.length() <= 60 ? t : t.substring(0, 57) + "...";
+        String t = Json.writeReadable(v);
+        if (t.length() <= 60) {
+            return t;
+        }
+        // Not between the two halves of a character beyond U+FFFF.
+        int cut = Character.isHighSurrogate(t.charAt(56)) ? 56 : 57;
+        return t.substring(0, cut) + "...";
     }
 
     private static String plain(double d) {

@@ -3,7 +3,6 @@ package qsoccer.cli;
 import java.io.IOException;
 import java.nio.file.Files;
 import java.nio.file.Path;
-import java.util.ArrayList;
 import java.util.List;
 import java.util.Map;
 import java.util.Set;
@@ -179,12 +178,8 @@ final class ServeSession {
     private static boolean[] controlled(Map<String, Object> request, TeamSheet home) {
         boolean[] c = new boolean[Match.TEAM_SIZE];
         List<Object> numbers = ServeRequests.array(request, "control", "[7,9]");
-        List<String> outfield = new ArrayList<>();
-        for (PlayerSheet p : home.players()) {
-            if (p.role() != Role.GK) {
-                outfield.add(Integer.toString(p.number()));
-            }
-        }
+        List<String> outfield = home.players().stream().filter(p -> p.role() != Role.GK).map(PlayerSheet::number).sorted()
+                .map(String::valueOf).toList();
         if (numbers == null) {
             for (int slot = 0; slot < Match.TEAM_SIZE; slot++) {
                 c[slot] = home.players().get(slot).role() != Role.GK;

@@ -272,13 +272,16 @@ public final class Json {
         } else if (!digits()) {
             throw error("expected digits in a number, found " + found());
         }
+        boolean notInteger = false;
         if (pos < s.length() && s.charAt(pos) == '.') {
+            notInteger = true;
             pos++;
             if (!digits()) {
                 throw error("expected digits after the decimal point, found " + found());
             }
         }
         if (pos < s.length() && (s.charAt(pos) == 'e' || s.charAt(pos) == 'E')) {
+            notInteger = true;
             pos++;
             if (pos < s.length() && (s.charAt(pos) == '+' || s.charAt(pos) == '-')) {
                 pos++;
@@ -286,6 +289,15 @@ public final class Json {
             if (!digits()) {
                 throw error("expected digits in the exponent, found " + found());
             }
+        }
+        int n = pos - start;
+        if (n <= 18 && !notInteger) {
+            // A plain integer, as most are (ids, shirt numbers): no text to cut out and convert.
+            long v = 0;
+            for (int k = s.charAt(start) == '-' ? start + 1 : start; k < pos; k++) {
+                v = v * 10 + (s.charAt(k) - '0');
+            }
+            return BigDecimal.valueOf(s.charAt(start) == '-' ? -v : v);
         }
         String text = s.subSequence(start, pos).toString();
         try {
@@ -317,10 +329,24 @@ public final class Json {
 
     /** Appends the JSON text of a value (see {@link #write(Object)}). */
     public static void write(StringBuilder b, Object value) {
+        write(b, value, true);
+    }
+
+    /**
+     * The JSON text of a value with the characters beyond ASCII as they are, for quoting a
+     * value inside a message (which is escaped as a whole when it is written).
+     */
+    public static String writeReadable(Object value) {
+        StringBuilder b = new StringBuilder();
+        write(b, value, false);
+        return b.toString();
+    }
+
+    private static void write(StringBuilder b, Object value, boolean ascii) {
         if (value == null) {
             b.append("null");
         } else if (value instanceof String str) {
-            string(b, str);
+            string(b, str, ascii);
         } else if (value instanceof Boolean bool) {
             b.append(bool.booleanValue());
         } else if (value instanceof BigDecimal d) {
@@ -341,9 +367,9 @@ public final class Json {
                     b.append(',');
                 }
                 first = false;
-                string(b, (String) e.getKey());
+                string(b, (String) e.getKey(), ascii);
                 b.append(':');
-                write(b, e.getValue());
+                write(b, e.getValue(), ascii);
             }
             b.append('}');
         } else if (value instanceof List<?> l) {
@@ -352,7 +378,7 @@ public final class Json {
                 if (i > 0) {
                     b.append(',');
                 }
-                write(b, l.get(i));
+                write(b, l.get(i), ascii);
             }
             b.append(']');
         } else {
@@ -362,6 +388,10 @@ public final class Json {
 
     /** Appends a string as a JSON string literal, in ASCII. */
     public static void string(StringBuilder b, String str) {
+        string(b, str, true);
+    }
+
+    private static void string(StringBuilder b, String str, boolean ascii) {
         b.append('"');
         for (int i = 0; i < str.length(); i++) {
             char c = str.charAt(i);
@@ -374,7 +404,7 @@ public final class Json {
                 case '\b' -> b.append("\\b");
                 case '\f' -> b.append("\\f");
                 default -> {
-                    if (c < 0x20 || c > 0x7e) {
+                    if (c < 0x20 || c == 0x7f || (ascii && c > 0x7e)) {
                         b.append("\\u");
                         String h = Integer.toHexString(c);
                         for (int k = h.length(); k < 4; k++) {
