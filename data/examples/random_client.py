@@ -37,5 +37,5 @@ while not obs["done"]:
 ask({"cmd": "close"})
 server.wait()
 home, away = obs["score"]
-print(f"{decisions} decisions, rewards {sum(earned.values()):g}")
+print(f"{decisions} decisions, rewards {sum(earned.values())}")
 print(f"home {home} - {away} away")

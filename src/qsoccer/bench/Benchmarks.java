@@ -129,6 +129,7 @@ public final class Benchmarks {
             return n / ((s.decisionNanos() - n * clockPair) / 1e9);
         });
         sink.figure("decisions_per_s_1thread", String.format(java.util.Locale.ROOT, "%.0f", decisions));
+        sink.figure("serve_decisions_per_s_10_controlled", String.format(java.util.Locale.ROOT, "%.0f", serveDecisions(minutes)));
         Network net = new Network(Inputs.COUNT, LearningTeam.HIDDEN, Action.COUNT, new SplittableRandom(3));
         long[] bits = new long[4096];
         SplittableRandom r = new SplittableRandom(4);
@@ -200,6 +201,24 @@ public final class Benchmarks {
         extra.put("heap_mb_experiment_quick", String.format(java.util.Locale.ROOT, "%.0f", quickHeap(scratch)));
         for (Map.Entry<String, String> e : extra.entrySet()) {
             sink.figure(e.getKey(), e.getValue());
+        }
+    }
+
+    /**
+     * Decisions per second through {@code serve}'s pipes: the command in a JVM of its own (one
+     * thread), a client in this one choosing at random for all ten home outfielders against the
+     * rule team, every answer parsed as JSON and every request written as a user's program
+     * would; a whole match per measurement, the same seed each time, after a first one to warm
+     * the server up.
+     */
+    double serveDecisions(double minutes) {
+        try (ServeClient client = new ServeClient()) {
+            client.playMatch(7, minutes);
+            return median(() -> {
+                long t0 = System.nanoTime();
+                long n = client.playMatch(7, minutes);
+                return n / ((System.nanoTime() - t0) / 1e9);
+            });
         }
     }
 

@@ -29,10 +29,13 @@ final class BenchCommand implements Command {
             Warms up, then measures each figure N times (default 5) in this process and
             prints the median as key=value: the simulated seconds per wall-clock second of
             a 10-minute match with network policies and with random ones, decisions per
-            second, network forward passes and training example-epochs per second, matches
-            per second and the speed-up on two threads (30 matches on one thread and on two,
-            back to back; the median of the ratios), the replay size of a 90-minute match, and
-            the peak heap of experiment --quick. Run it on an idle machine; it takes about 40 s.
+            second, decisions per second through serve's pipes (serve in a process of its
+            own, a client here deciding at random for all ten home outfielders; a 10-minute
+            match against the rule team per measurement), network forward passes and
+            training example-epochs per second, matches per second and the speed-up on two
+            threads (30 matches on one thread and on two, back to back; the median of the
+            ratios), the replay size of a 90-minute match, and the peak heap of
+            experiment --quick. Run it on an idle machine; it takes about a minute.
             """;
     }
 
