@@ -12,6 +12,7 @@ import qsoccer.match.Role;
 class RewardSchemeTest {
     private final RewardScheme decomposed = new DecomposedRewards();
     private final RewardScheme global = new GlobalRewards();
+    private final RewardScheme goal = new GoalRewards();
 
     @ParameterizedTest(name = "{0} hasBall={1} {2} -> {3}")
     @CsvSource({
@@ -70,11 +71,28 @@ class RewardSchemeTest {
         assertSame(expected, global.reward(role, false, e));
     }
 
+    @ParameterizedTest(name = "{0} {1} -> {2}")
+    @CsvSource({
+        "ATT, TEAM_SCORED, 1",
+        "DEF, TEAM_SCORED, 1",
+        "MID, TEAM_CONCEDED, -1",
+        "ATT, TEAM_WIN, NaN",
+        "ATT, SCORE, NaN",
+        "MID, PASS_COMPLETED, NaN",
+        "DEF, WON_BALL, NaN",
+        "ATT, OWN_GOAL, NaN",
+    })
+    void goalSchemeIsTheGoalDifference(Role role, RewardEvent e, double expected) {
+        assertSame(expected, goal.reward(role, true, e));
+        assertSame(expected, goal.reward(role, false, e));
+    }
+
     @ParameterizedTest
     @CsvSource({"SCORE", "WON_BALL", "TEAM_SCORED"})
     void keepersAreNeverTrained(RewardEvent e) {
         assertTrue(Double.isNaN(decomposed.reward(Role.GK, true, e)));
         assertTrue(Double.isNaN(global.reward(Role.GK, true, e)));
+        assertTrue(Double.isNaN(goal.reward(Role.GK, true, e)));
     }
 
     private static void assertSame(double expected, double actual) {
