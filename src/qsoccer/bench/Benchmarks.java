@@ -40,6 +40,9 @@ public final class Benchmarks {
         void figure(String key, String value);
     }
 
+    /** Matches played through {@code serve} before its figure is measured. */
+    static final int SERVE_WARM_UP = 5;
+
     private final int repeats;
     private final Sink sink;
 
@@ -208,12 +211,15 @@ public final class Benchmarks {
      * Decisions per second through {@code serve}'s pipes: the command in a JVM of its own (one
      * thread), a client in this one choosing at random for all ten home outfielders against the
      * rule team, every answer parsed as JSON and every request written as a user's program
-     * would; a whole match per measurement, the same seed each time, after a first one to warm
-     * the server up.
+     * would; a whole match per measurement, the same seed each time, after
+     * {@link #SERVE_WARM_UP} to warm the new JVM up (measured: the first five ran at a tenth to
+     * a half of the speed of the later ones while the compiler was at work, on a busy machine).
      */
     double serveDecisions(double minutes) {
         try (ServeClient client = new ServeClient()) {
-            client.playMatch(7, minutes);
+            for (int i = 0; i < SERVE_WARM_UP; i++) {
+                client.playMatch(7, minutes);
+            }
             return median(() -> {
                 long t0 = System.nanoTime();
                 long n = client.playMatch(7, minutes);
