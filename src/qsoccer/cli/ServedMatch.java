@@ -17,6 +17,7 @@ import qsoccer.perception.Inputs;
 import qsoccer.policy.Decision;
 import qsoccer.replay.Recorder;
 import qsoccer.sim.Simulation;
+import qsoccer.sim.TraceWriter;
 
 /**
  * One match of a {@code serve} session: the simulation stepped to the controlled players'
@@ -181,7 +182,7 @@ final class ServedMatch {
         StringBuilder b = line;
         b.setLength(0);
         b.append("{\"time\":");
-        time(b, match.time());
+        TraceWriter.appendTime(b, match.time());
         b.append(",\"score\":[").append(match.goals(Side.HOME)).append(',').append(match.goals(Side.AWAY))
                 .append("],\"done\":").append(done).append(",\"decide\":{");
         boolean first = true;
@@ -223,7 +224,7 @@ final class ServedMatch {
     /** One event: {@code {"t":12.35,"type":"pass","side":"home","player":"home-7","other":"home-9","action":16}}. */
     private void event(StringBuilder b, MatchEvent e) {
         b.append("{\"t\":");
-        time(b, e.time());
+        TraceWriter.appendTime(b, e.time());
         b.append(",\"type\":\"").append(e.type().name().toLowerCase(java.util.Locale.ROOT)).append('"');
         if (e.side() != null) {
             b.append(",\"side\":\"").append(e.side().label()).append('"');
@@ -249,17 +250,6 @@ final class ServedMatch {
     /** A player as {@code export} names him: {@code home-7}, {@code away-1}. */
     private String label(int i) {
         return match.player(i).side.label() + "-" + numbers[i];
-    }
-
-    /** Seconds with two decimals (match times are multiples of the 0.05 s step). */
-    static void time(StringBuilder b, double t) {
-        long centis = Math.round(t * 100);
-        b.append(centis / 100).append('.');
-        long c = centis % 100;
-        if (c < 10) {
-            b.append('0');
-        }
-        b.append(c);
     }
 
     /** A reward: a whole number as one (every scheme's rewards are), else Java's shortest exact text. */

@@ -2,7 +2,6 @@ package qsoccer.io;
 
 import java.math.BigDecimal;
 import java.util.ArrayList;
-import java.util.Collections;
 import java.util.LinkedHashMap;
 import java.util.List;
 import java.util.Map;
@@ -418,10 +417,5 @@ public final class Json {
             }
         }
         b.append('"');
-    }
-
-    /** A one-member object {@code {"name": value}}, for short replies. */
-    public static Map<String, Object> of(String name, Object value) {
-        return Collections.singletonMap(name, value);
     }
 }

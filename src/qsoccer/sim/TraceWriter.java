@@ -29,7 +29,7 @@ public final class TraceWriter implements DecisionListener {
     }
 
     /** Seconds with two decimals (match times are multiples of the 0.05 s step), locale-free. */
-    static void appendTime(StringBuilder sb, double t) {
+    public static void appendTime(StringBuilder sb, double t) {
         long centis = Math.round(t * 100);
         sb.append(centis / 100).append('.');
         long c = centis % 100;

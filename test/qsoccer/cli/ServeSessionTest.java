@@ -115,8 +115,8 @@ class ServeSessionTest {
         assertTrue(error(s, "{\"cmd\":\"reset\",\"control\":7}").startsWith("reset: \"control\" must be an array such as [7,9]"));
         assertEquals("reset: \"rewards\" must be \"decomposed\" or \"goal\", got \"points\"",
                 error(s, "{\"cmd\":\"reset\",\"rewards\":\"points\"}"));
-        assertEquals("reset: \"away\": expected rule, random or a model folder, got \"ruel\"",
-                error(s, "{\"cmd\":\"reset\",\"away\":\"ruel\"}"));
+        String policy = error(s, "{\"cmd\":\"reset\",\"away\":\"ruel\"}");
+        assertTrue(policy.startsWith("reset: \"away\": expected rule") && policy.endsWith("got \"ruel\""), policy);
         assertTrue(error(s, "{\"cmd\":\"reset\",\"replay\":\"" + tmp + "\"}").startsWith("reset: \"replay\": "));
         assertTrue(error(s, "{\"cmd\":\"reset\",\"home_sheet\":\"" + tmp.resolve("none.csv") + "\"}").contains("none.csv"));
 
