@@ -43,15 +43,16 @@ final class ServeCommand implements Command {
             Requests (every field but cmd may be left out; defaults as shown):
               {"cmd":"reset","seed":1,"minutes":10,"control":[2,3,4,5,6,7,8,9,10,11],
                "home":"rule","away":"rule","rewards":"decomposed"}
-                  A new match (the one before is left). control: the home shirt numbers
+                  A new match (one under way is abandoned). control: the home shirt numbers
                   the client decides for (outfielders; the keeper always plays by the
                   rules; default all ten). home: the policy of the other home players,
                   away: the opponents' (rule, random or a model folder, as match --home
                   takes them). rewards: "decomposed" or "goal" (below). Also
                   "replay":"F.qsr" to record the match (written at the final whistle,
-                  not if the match is left before; the controlled players' policy reads
-                  client in view, render and export), and "home_sheet"/"away_sheet":
-                  "F.csv" for other team sheets. Answer: the first observation.
+                  not if the match is abandoned before; view, render and export open
+                  it, and the viewer names the controlled players' policy client), and
+                  "home_sheet"/"away_sheet":"F.csv" for other team sheets. Answer: the
+                  first observation.
               {"cmd":"step","actions":{"7":16,"9":20}}
                   One action id (1-28, thesis Table 4-3) for each player in the last
                   observation's decide, no more, no fewer; the match plays on until one
@@ -76,9 +77,10 @@ final class ServeCommand implements Command {
                         controlled player, what he earned since his last. Each reward is
                         told once, when it happens (a kick's outcome too).
                         "decomposed" (thesis Figure 5-1, as training uses it, 0-100):
-                        scoring 100, the ball into the penalty area 80-90, a completed
-                        pass 80-90, losing the ball 0, winning it 100, reaching one's
-                        zone without the ball 90, 100 to all when the team wins.
+                        scoring 100 (defender 90), the ball into the penalty area 90
+                        (midfielder 80), a completed pass 80 (midfielder, defender 90),
+                        losing the ball 0, winning it 100, reaching one's zone without
+                        the ball 90, and 100 to all when the team wins.
                         "goal" (qsoccer's): +1 to every controlled player when the home
                         side scores, -1 when it concedes; a match adds up to its goal
                         difference.
