@@ -40,8 +40,12 @@ public final class Benchmarks {
         void figure(String key, String value);
     }
 
-    /** Matches played through {@code serve} before its figure is measured. */
-    static final int SERVE_WARM_UP = 5;
+    /** Matches played through {@code serve} to warm it up before its figure is measured: at least ... */
+    static final int SERVE_WARM_UP_MIN = 8;
+    /** ... and at most. */
+    static final int SERVE_WARM_UP_MAX = 20;
+    /** Warm-up matches where the system does not tell the server's CPU time. */
+    static final int SERVE_WARM_UP_BLIND = 12;
 
     private final int repeats;
     private final Sink sink;
@@ -211,20 +215,50 @@ public final class Benchmarks {
      * Decisions per second through {@code serve}'s pipes: the command in a JVM of its own (one
      * thread), a client in this one choosing at random for all ten home outfielders against the
      * rule team, every answer parsed as JSON and every request written as a user's program
-     * would; a whole match per measurement, the same seed each time, after
-     * {@link #SERVE_WARM_UP} to warm the new JVM up (measured: the first five ran at a tenth to
-     * a half of the speed of the later ones while the compiler was at work, on a busy machine).
+     * would; a whole match per measurement, the same seed each time, once the new JVM is warm
+     * (see {@link #warmUp}).
      */
     double serveDecisions(double minutes) {
         try (ServeClient client = new ServeClient()) {
-            for (int i = 0; i < SERVE_WARM_UP; i++) {
-                client.playMatch(7, minutes);
-            }
+            warmUp(client, minutes);
             return median(() -> {
                 long t0 = System.nanoTime();
                 long n = client.playMatch(7, minutes);
                 return n / ((System.nanoTime() - t0) / 1e9);
             });
+        }
+    }
+
+    /**
+     * Plays matches through a new {@code serve} until its JVM has compiled what it runs: at
+     * least {@link #SERVE_WARM_UP_MIN} matches, then until the process's CPU time per match
+     * (compiler threads included) has twice in a row not fallen a tenth below the best before
+     * it, at most {@link #SERVE_WARM_UP_MAX} matches. Measured on a busy 2-core machine, the
+     * first eight or so 10-minute matches cost the server two to twelve times the CPU of the
+     * later ones (0.2 s), as the compiler, starved of a core, caught up; a warm-up of one or five
+     * matches measured the compiler.
+     */
+    private static void warmUp(ServeClient client, double minutes) {
+        long before = client.serverCpuNanos();
+        long best = Long.MAX_VALUE;
+        int flat = 0;
+        for (int i = 1; i <= SERVE_WARM_UP_MAX; i++) {
+            client.playMatch(7, minutes);
+            long now = client.serverCpuNanos();
+            if (now < 0) {
+                // No CPU time to watch: as long a warm-up as the slowest measured one needed.
+                if (i >= SERVE_WARM_UP_BLIND) {
+                    return;
+                }
+                continue;
+            }
+            long cost = now - before;
+            before = now;
+            flat = cost > 0.9 * best ? flat + 1 : 0;
+            best = Math.min(best, cost);
+            if (i >= SERVE_WARM_UP_MIN && flat >= 2) {
+                return;
+            }
         }
     }
 

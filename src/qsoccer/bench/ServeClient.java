@@ -93,6 +93,14 @@ public final class ServeClient implements AutoCloseable {
         return decisions;
     }
 
+    /**
+     * The CPU time the serve process has used so far, all its threads (the compiler's too), in
+     * ns, or -1 where the system does not tell.
+     */
+    public long serverCpuNanos() {
+        return process.info().totalCpuDuration().map(java.time.Duration::toNanos).orElse(-1L);
+    }
+
     /** Closes the session and waits for the process to end. */
     @Override
     public void close() {

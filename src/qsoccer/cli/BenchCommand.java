@@ -35,7 +35,7 @@ final class BenchCommand implements Command {
             training example-epochs per second, matches per second and the speed-up on two
             threads (30 matches on one thread and on two, back to back; the median of the
             ratios), the replay size of a 90-minute match, and the peak heap of
-            experiment --quick. Run it on an idle machine; it takes about a minute.
+            experiment --quick. Run it on an idle machine; it takes one to two minutes.
             """;
     }
 
