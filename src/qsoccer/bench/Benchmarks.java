@@ -40,6 +40,13 @@ public final class Benchmarks {
         void figure(String key, String value);
     }
 
+    /** Matches played through {@code serve} to warm it up before its figure is measured: at least ... */
+    static final int SERVE_WARM_UP_MIN = 8;
+    /** ... and at most. */
+    static final int SERVE_WARM_UP_MAX = 20;
+    /** Warm-up matches where the system does not tell the server's CPU time. */
+    static final int SERVE_WARM_UP_BLIND = 12;
+
     private final int repeats;
     private final Sink sink;
 
@@ -129,6 +136,7 @@ public final class Benchmarks {
             return n / ((s.decisionNanos() - n * clockPair) / 1e9);
         });
         sink.figure("decisions_per_s_1thread", String.format(java.util.Locale.ROOT, "%.0f", decisions));
+        sink.figure("serve_decisions_per_s_10_controlled", String.format(java.util.Locale.ROOT, "%.0f", serveDecisions(minutes)));
         Network net = new Network(Inputs.COUNT, LearningTeam.HIDDEN, Action.COUNT, new SplittableRandom(3));
         long[] bits = new long[4096];
         SplittableRandom r = new SplittableRandom(4);
@@ -200,6 +208,57 @@ public final class Benchmarks {
         extra.put("heap_mb_experiment_quick", String.format(java.util.Locale.ROOT, "%.0f", quickHeap(scratch)));
         for (Map.Entry<String, String> e : extra.entrySet()) {
             sink.figure(e.getKey(), e.getValue());
+        }
+    }
+
+    /**
+     * Decisions per second through {@code serve}'s pipes: the command in a JVM of its own (one
+     * thread), a client in this one choosing at random for all ten home outfielders against the
+     * rule team, every answer parsed as JSON and every request written as a user's program
+     * would; a whole match per measurement, the same seed each time, once the new JVM is warm
+     * (see {@link #warmUp}).
+     */
+    double serveDecisions(double minutes) {
+        try (ServeClient client = new ServeClient()) {
+            warmUp(client, minutes);
+            return median(() -> {
+                long t0 = System.nanoTime();
+                long n = client.playMatch(7, minutes);
+                return n / ((System.nanoTime() - t0) / 1e9);
+            });
+        }
+    }
+
+    /**
+     * Plays matches through a new {@code serve} until its JVM has compiled what it runs: at
+     * least {@link #SERVE_WARM_UP_MIN} matches, then until the process's CPU time per match
+     * (compiler threads included) has twice in a row not fallen a tenth below the best before
+     * it, at most {@link #SERVE_WARM_UP_MAX} matches. Measured on a busy 2-core machine, the
+     * first eight or so 10-minute matches cost the server two to twelve times the CPU of the
+     * later ones (0.2 s), as the compiler, starved of a core, caught up; a warm-up of one or five
+     * matches measured the compiler.
+     */
+    private static void warmUp(ServeClient client, double minutes) {
+        long before = client.serverCpuNanos();
+        long best = Long.MAX_VALUE;
+        int flat = 0;
+        for (int i = 1; i <= SERVE_WARM_UP_MAX; i++) {
+            client.playMatch(7, minutes);
+            long now = client.serverCpuNanos();
+            if (now < 0) {
+                // No CPU time to watch: as long a warm-up as the slowest measured one needed.
+                if (i >= SERVE_WARM_UP_BLIND) {
+                    return;
+                }
+                continue;
+            }
+            long cost = now - before;
+            before = now;
+            flat = cost > 0.9 * best ? flat + 1 : 0;
+            best = Math.min(best, cost);
+            if (i >= SERVE_WARM_UP_MIN && flat >= 2) {
+                return;
+            }
         }
     }
 
