@@ -46,8 +46,8 @@ final class ServeCommand implements Command {
                   A new match (one under way is abandoned). control: the home shirt numbers
                   the client decides for (outfielders; the keeper always plays by the
                   rules; default all ten). home: the policy of the other home players,
-                  away: the opponents' (rule, random or a model folder, as match --home
-                  takes them). rewards: "decomposed" or "goal" (below). Also
+                  away: the opponents' (rule, rule:easy, rule:medium, rule:P, random or a
+                  model folder, as match --home takes them). rewards: "decomposed" or "goal" (below). Also
                   "replay":"F.qsr" to record the match (written at the final whistle,
                   not if the match is abandoned before; view, render and export open
                   it, and the viewer names the controlled players' policy client), and
