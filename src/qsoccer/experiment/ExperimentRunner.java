@@ -115,7 +115,10 @@ public final class ExperimentRunner {
             progress.note(resumeNote());
         }
         List<Job> jobs = new ArrayList<>();
-        for (Shard.Job j : myJobs()) {
+        // The reference teams first: they are quick, and the first lines of progress come soon.
+        List<Shard.Job> order = new ArrayList<>(myJobs());
+        order.sort(Comparator.comparing(Shard.Job::learns));
+        for (Shard.Job j : order) {
             Variant v = config.variants().stream().filter(x -> x.name().equals(j.team())).findFirst().orElse(null);
             jobs.add(new Job(j.team(), v, j.seed()));
             // Work units: an evaluation match is one, a training match two (it also learns).

@@ -173,10 +173,10 @@ public final class Summary {
                     learners.size() == 1 || Math.round(100 * minLoss) == Math.round(100 * maxLoss) ? ""
                             : "-" + Math.round(100 * maxLoss), learners.size() == 1 ? "its" : "their",
                     references(rule, random)));
-            sb.append(ahead.isEmpty() ? ". " : " (" + String.join(", ", ahead) + " won more than lost, but not clearly"
+            sb.append(ahead.isEmpty() ? ". " : " (" + names(ahead) + " won more than lost, but not clearly"
                     + " over the seeds). ");
         } else {
-            sb.append(String.join(", ", beat)).append(beat.size() == 1 ? " beats " : " beat ").append(opp)
+            sb.append(names(beat)).append(beat.size() == 1 ? " beats " : " beat ").append(opp)
                     .append(": more wins than losses, and a goal difference per match above zero over the seeds. ");
         }
         if (random != null) {
@@ -192,7 +192,7 @@ public final class Summary {
                 boolean all = noBetter.size() == learners.size() && learners.size() > 1;
                 sb.append(String.format(Locale.ROOT, "%s clearly better than random play (the random team's "
                         + "%+.2f goals per match is within or above %s goal-difference interval). ",
-                        all ? "None of them is" : String.join(", ", noBetter) + (noBetter.size() == 1 ? " is not"
+                        all ? "None of them is" : names(noBetter) + (noBetter.size() == 1 ? " is not"
                                 : " are not"), random.goalDiff().mean(), noBetter.size() == 1 ? "its" : "their"));
             }
         }
@@ -202,6 +202,13 @@ public final class Summary {
         }
         sb.append(clearDifferences(rows, learners, c.seeds()));
         return sb.toString().strip();
+    }
+
+    /** Team names as the summary writes them in a sentence: `a`, `b` and `c`. */
+    static String names(List<String> teams) {
+        List<String> q = teams.stream().map(t -> "`" + t + "`").toList();
+        return q.size() <= 1 ? String.join("", q)
+                : String.join(", ", q.subList(0, q.size() - 1)) + " and " + q.get(q.size() - 1);
     }
 
     /** The reference teams' share of lost matches, in brackets, for the finding's first sentence. */

@@ -116,7 +116,7 @@ class ServeSessionTest {
         assertEquals("reset: \"rewards\" must be \"decomposed\" or \"goal\", got \"points\"",
                 error(s, "{\"cmd\":\"reset\",\"rewards\":\"points\"}"));
         String policy = error(s, "{\"cmd\":\"reset\",\"away\":\"ruel\"}");
-        assertTrue(policy.startsWith("reset: \"away\": expected rule") && policy.endsWith("got \"ruel\""), policy);
+        assertTrue(policy.startsWith("reset: \"away\": expected random, rule, rule:easy") && policy.endsWith("got \"ruel\""), policy);
         assertTrue(error(s, "{\"cmd\":\"reset\",\"replay\":\"" + tmp + "\"}").startsWith("reset: \"replay\": "));
         assertTrue(error(s, "{\"cmd\":\"reset\",\"home_sheet\":\"" + tmp.resolve("none.csv") + "\"}").contains("none.csv"));
 

@@ -142,8 +142,8 @@ class SummaryTest {
         String md = Summary.markdown(rs, List.of("proposed", "plain"), c);
         String[] lines = md.split("\n");
         assertEquals("# qsoccer experiment summary", lines[0]);
-        assertTrue(lines[2].startsWith("**Finding.** proposed beats `rule`: more wins than losses"), lines[2]);
-        assertTrue(lines[2].contains("plain is not clearly better than random play"), lines[2]);
+        assertTrue(lines[2].startsWith("**Finding.** `proposed` beats `rule`: more wins than losses"), lines[2]);
+        assertTrue(lines[2].contains("`plain` is not clearly better than random play"), lines[2]);
         // Per seed 1.1 - -3.2, 1.2 - -3.3, 1.3 - -3.4: 4.5 with sd 0.2, t(2) 4.303: +-0.50.
         assertTrue(lines[2].endsWith("proposed ahead of plain (+4.50 [+4.00, +5.00])."), lines[2]);
         assertTrue(md.contains("| proposed | 30 | 60.0 %"), md);
