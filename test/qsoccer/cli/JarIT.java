@@ -104,6 +104,45 @@ class JarIT {
     }
 
     @Test
+    void anExperimentStoppedBySigintResumesToTheSameResults() throws Exception {
+        List<String> args = List.of("experiment", "--variants", "plain", "--seeds", "2", "--blocks", "4",
+                "--train-per-block", "2", "--eval-matches", "2", "--minutes", "1", "--threads", "1");
+        List<String> whole = new ArrayList<>(args);
+        whole.addAll(List.of("--out", "whole", "--quiet"));
+        assertEquals(0, jar(whole.toArray(String[]::new)).code);
+        Path jar = Path.of("target/qsoccer.jar").toAbsolutePath();
+        List<String> cmd = new ArrayList<>(List.of(Path.of(System.getProperty("java.home"), "bin", "java").toString(),
+                "-jar", jar.toString()));
+        cmd.addAll(args);
+        cmd.addAll(List.of("--out", "cut"));
+        Path err = tmp.resolve("cut-err.txt");
+        Process p = new ProcessBuilder(cmd).directory(tmp.toFile()).redirectOutput(tmp.resolve("cut-out.txt").toFile())
+                .redirectError(err.toFile()).start();
+        // Stopped (SIGINT, as Ctrl-C) once a learning block is in the log, half way or so.
+        long deadline = System.nanoTime() + 60_000_000_000L;
+        while (!Files.readString(err).contains("block 2/4, evaluated") && System.nanoTime() < deadline
+                && p.isAlive()) {
+            Thread.sleep(20);
+        }
+        assertTrue(p.isAlive(), "still running when interrupted: " + Files.readString(err));
+        assertEquals(0, new ProcessBuilder("kill", "-INT", Long.toString(p.pid())).start().waitFor());
+        assertTrue(p.waitFor(60, TimeUnit.SECONDS), "stopped");
+        assertEquals(130, p.exitValue(), "ended by SIGINT");
+        List<String> lines = Files.readAllLines(err);
+        assertTrue(lines.stream().anyMatch(l -> l.startsWith("progress: ")), "progress lines in the log");
+        assertEquals("interrupted: the finished blocks are saved in cut (results.csv, models/); run the same command"
+                + " again to resume from them", lines.get(lines.size() - 1));
+        Process again = new ProcessBuilder(cmd).directory(tmp.toFile())
+                .redirectOutput(tmp.resolve("again-out.txt").toFile()).redirectError(tmp.resolve("again-err.txt")
+                        .toFile()).start();
+        assertTrue(again.waitFor(120, TimeUnit.SECONDS), "timed out");
+        assertEquals(0, again.exitValue());
+        String resumed = Files.readAllLines(tmp.resolve("again-err.txt")).get(0);
+        assertTrue(resumed.matches("resuming: \\d of 6 jobs done, \\d+ of 12 results rows in cut"), resumed);
+        assertEquals(-1L, Files.mismatch(tmp.resolve("whole/results.csv"), tmp.resolve("cut/results.csv")));
+    }
+
+    @Test
     void userErrorIsOneLineAndExitTwo() throws Exception {
         Result r = jar("match", "--minutes", "ten");
         assertEquals(2, r.code);
