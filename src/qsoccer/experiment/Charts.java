@@ -115,6 +115,12 @@ public final class Charts {
         return new Stats.Interval(Stats.meanInterval(values).mean(), lo, hi);
     }
 
+    /** The opponent the rows were played against, for a title: the rule-based team, or its level. */
+    static String opponentName(List<ResultRow> rows) {
+        String o = rows.isEmpty() ? "rule" : rows.get(0).opponent();
+        return o.equals("rule") ? "the rule-based team" : o;
+    }
+
     /** The learning curve. */
     public static void learningCurve(List<ResultRow> rows, List<String> variants, Path file) {
         List<Series> s = series(rows, variants, ResultRow::winRate);
@@ -122,7 +128,7 @@ public final class Charts {
         double[] range = dataRange(s, refs);
         // A share: from 0, at most 100 %.
         double[] a = axis(0, Math.min(1, Math.max(range[1], 0.01)), 0, 1);
-        draw(s, refs, "Win rate against the rule-based team", "training matches",
+        draw(s, refs, "Win rate against " + opponentName(rows), "training matches",
                 new YAxis("win rate", a[0], a[1], a[2], v -> percent(v, a[2]), v -> percent(v, 0.001)), seeds(rows, variants),
                 file);
     }
@@ -137,7 +143,7 @@ public final class Charts {
         double[] range = dataRange(s, refs);
         double[] a = axis(Math.min(0, range[0]), Math.max(0, range[1]), Double.NEGATIVE_INFINITY,
                 Double.POSITIVE_INFINITY);
-        draw(s, refs, "Goal difference per match against the rule-based team", "training matches",
+        draw(s, refs, "Goal difference per match against " + opponentName(rows), "training matches",
                 new YAxis("goals for minus against, per match", a[0], a[1], a[2], v -> goals(v, a[2]), Charts::signed),
                 seeds(rows, variants), file);
     }
