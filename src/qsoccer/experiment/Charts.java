@@ -338,6 +338,16 @@ public final class Charts {
         return p;
     }
 
+    /** A chart's drawing surface: anti-aliased, on white. */
+    static Graphics2D canvas(BufferedImage img) {
+        Graphics2D g = img.createGraphics();
+        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
+        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
+        g.setColor(Color.WHITE);
+        g.fillRect(0, 0, img.getWidth(), img.getHeight());
+        return g;
+    }
+
     /** The horizontal offset of the k-th of n variants' markers, centred on the true x. */
     static int dodge(int k, int n) {
         double step = n <= 1 ? 0 : Math.min(DODGE, (2.0 * INSET - 12) / (n - 1));
@@ -349,11 +359,7 @@ public final class Charts {
         final double yMin = axis.min();
         final double yMax = axis.max();
         BufferedImage img = new BufferedImage(WIDTH, HEIGHT, BufferedImage.TYPE_INT_RGB);
-        Graphics2D g = img.createGraphics();
-        g.setRenderingHint(RenderingHints.KEY_ANTIALIASING, RenderingHints.VALUE_ANTIALIAS_ON);
-        g.setRenderingHint(RenderingHints.KEY_TEXT_ANTIALIASING, RenderingHints.VALUE_TEXT_ANTIALIAS_ON);
-        g.setColor(Color.WHITE);
-        g.fillRect(0, 0, WIDTH, HEIGHT);
+        Graphics2D g = canvas(img);
         double xMax = 1;
         for (Series s : series) {
             for (double x : s.x()) {

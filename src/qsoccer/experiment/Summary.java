@@ -372,9 +372,7 @@ public final class Summary {
 
     /** For each seed that both variants ran: a's knowledge at its last block minus b's. */
     static double[] perSeedKnowledgeDifference(List<ResultRow> rows, String a, String b) {
-        return rows.stream().filter(r -> r.variant().equals(a)).mapToInt(ResultRow::seed).distinct().sorted()
-                .filter(seed -> rows.stream().anyMatch(r -> r.variant().equals(b) && r.seed() == seed))
-                .mapToDouble(seed -> lastKnowledge(rows, a, seed) - lastKnowledge(rows, b, seed)).toArray();
+        return perSeed(rows, a, b, Summary::lastKnowledge);
     }
 
     private static double lastKnowledge(List<ResultRow> rows, String variant, int seed) {
@@ -384,9 +382,19 @@ public final class Summary {
 
     /** For each seed that both variants ran: a's mean goal difference per match over its blocks minus b's. */
     static double[] perSeedDifference(List<ResultRow> rows, String a, String b) {
+        return perSeed(rows, a, b, Summary::meanGoalDiff);
+    }
+
+    /** A figure of one variant's seed, from the rows. */
+    private interface SeedFigure {
+        double of(List<ResultRow> rows, String variant, int seed);
+    }
+
+    /** For each seed that both variants ran, in order: the figure of a's minus b's. */
+    private static double[] perSeed(List<ResultRow> rows, String a, String b, SeedFigure f) {
         return rows.stream().filter(r -> r.variant().equals(a)).mapToInt(ResultRow::seed).distinct().sorted()
                 .filter(seed -> rows.stream().anyMatch(r -> r.variant().equals(b) && r.seed() == seed))
-                .mapToDouble(seed -> meanGoalDiff(rows, a, seed) - meanGoalDiff(rows, b, seed)).toArray();
+                .mapToDouble(seed -> f.of(rows, a, seed) - f.of(rows, b, seed)).toArray();
     }
 
     private static double meanGoalDiff(List<ResultRow> rows, String variant, int seed) {

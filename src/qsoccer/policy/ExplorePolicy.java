@@ -12,12 +12,20 @@ public final class ExplorePolicy implements Policy {
 
     /** Wraps {@code base} with exploration rate {@code epsilon}, in [0, 1]. */
     public ExplorePolicy(Policy base, double epsilon) {
+        this(base, epsilon, "explore-" + base.name());
+    }
+
+    /**
+     * The same under another name: the rule team at a lower level is this rule on the rules,
+     * named by its level ({@code rule:easy}).
+     */
+    public ExplorePolicy(Policy base, double epsilon, String name) {
         if (!(epsilon >= 0 && epsilon <= 1)) {
             throw new IllegalArgumentException("epsilon must be in [0, 1]: " + epsilon);
         }
         this.base = base;
         this.epsilon = epsilon;
-        this.name = "explore-" + base.name();
+        this.name = name;
     }
 
     /**

@@ -84,6 +84,7 @@ public record RuleLevel(double noise) {
 
     /** The outfield policy of this level: the rule policy itself for the full team. */
     public Policy outfieldPolicy() {
-        return noise == 0 ? new RulePolicy() : new NoisyRulePolicy(new RulePolicy(), noise, spec());
+        // A random legal action with probability noise, drawn from the player's own stream.
+        return noise == 0 ? new RulePolicy() : new ExplorePolicy(new RulePolicy(), noise, spec());
     }
 }
