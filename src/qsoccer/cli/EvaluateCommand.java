@@ -69,7 +69,7 @@ final class EvaluateCommand implements Command {
         TeamSheet home = TeamSheet.defaultHome();
         TeamSheet away = TeamSheet.defaultAway();
         // A bad spec is refused before a model is loaded.
-        MatchSeries.Lineup opponent = opponent(o.string("opponent", "rule"), away);
+        MatchSeries.Lineup opponent = Teams.lineup("opponent", o.string("opponent", "rule"), away);
         MatchSeries.Lineup team;
         if (o.has("model")) {
             LearningTeam t = ModelFolder.load(o.folder("model", ""), home);
@@ -95,21 +95,5 @@ final class EvaluateCommand implements Command {
                         r.goalDifferencePerMatch() - half, r.goalDifferencePerMatch() + half));
         out.println(r.line());
         return 0;
-    }
-
-    /** The away team of every match: a built-in team or a model folder (greedy, no learning). */
-    private static MatchSeries.Lineup opponent(String word, TeamSheet away) {
-        if (Lineups.isWord(word)) {
-            String spec = Teams.spec("opponent", word);
-            return i -> Lineups.side(spec, away);
-        }
-        Path dir = word.isBlank() ? null : Options.path("--opponent", word);
-        if (dir == null || !Files.isDirectory(dir)) {
-            throw new BadInputException("--opponent: expected " + Lineups.FORMS + " or a model folder, got \""
-                    + word + "\"");
-        }
-        LearningTeam t = ModelFolder.load(dir, away);
-        // Fresh policies for each match: a network keeps scratch state and matches run in parallel.
-        return i -> t.policies(0, false);
     }
 }

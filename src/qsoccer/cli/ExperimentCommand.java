@@ -31,7 +31,7 @@ final class ExperimentCommand implements Command {
 
     @Override
     public String summary() {
-        return "compare the learning variants against the rule team (the main job)";
+        return "compare the learning variants against the rule team or another opponent (the main job)";
     }
 
     @Override
@@ -68,7 +68,8 @@ final class ExperimentCommand implements Command {
               --opponent P         the team trained and evaluated against: rule (default,
                                    the full rule team), rule:easy, rule:medium, rule:hard
                                    (= rule) or rule:P, P in [0, 1] the share of outfield
-                                   decisions made at random (keepers keep the rules)
+                                   decisions made at random (keepers keep the rules), or
+                                   random
               --ladder             also evaluate every block against each level (rule:easy,
                                    rule:medium, rule): results.csv rows per level, a ladder
                                    table in summary.md and ladder.png

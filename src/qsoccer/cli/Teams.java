@@ -10,6 +10,7 @@ import qsoccer.match.Match;
 import qsoccer.match.TeamSheet;
 import qsoccer.policy.Lineups;
 import qsoccer.policy.Policy;
+import qsoccer.sim.MatchSeries;
 
 /** Turns command-line words into team sheets and policies. */
 final class Teams {
@@ -37,14 +38,33 @@ final class Teams {
             fillWord(all, first, sheet, spec(option, word));
             return;
         }
-        Path dir = word.isBlank() ? null : Options.path("--" + option, word);
-        if (dir == null || !Files.isDirectory(dir)) {
-            throw new BadInputException("--" + option + ": expected " + Lineups.FORMS + " or a model folder, got \""
-                    + word + "\"");
-        }
-        LearningTeam team = ModelFolder.load(dir, sheet);
+        LearningTeam team = ModelFolder.load(modelFolder(option, word), sheet);
         // Explain: a replay or the viewer can show the outputs behind each choice.
         System.arraycopy(team.policies(0, true), 0, all, first, Match.TEAM_SIZE);
+    }
+
+    /**
+     * A side for a series of matches from a word, a built-in team or a model folder (greedy, no
+     * learning): fresh policies for each match, since a network keeps scratch state and matches
+     * run in parallel.
+     */
+    static MatchSeries.Lineup lineup(String option, String word, TeamSheet sheet) {
+        if (Lineups.isWord(word)) {
+            String spec = spec(option, word);
+            return i -> Lineups.side(spec, sheet);
+        }
+        LearningTeam team = ModelFolder.load(modelFolder(option, word), sheet);
+        return i -> team.policies(0, false);
+    }
+
+    /** The model folder a word names, refused in one line when it is neither a team spec nor a folder. */
+    private static Path modelFolder(String option, String word) {
+        Path dir = word.isBlank() ? null : Options.path("--" + option, word);
+        if (dir == null || !Files.isDirectory(dir)) {
+            throw new BadInputException("--" + option + ": expected " + Lineups.FORMS + ", or a model folder; got \""
+                    + word + "\"");
+        }
+        return dir;
     }
 
     /** Fills one side with a built-in team (keeper: rule); the word must be a valid spec. */

@@ -17,7 +17,7 @@ import qsoccer.match.TeamSheet;
 import qsoccer.policy.Lineups;
 import qsoccer.sim.Seeds;
 
-/** {@code train}: a learning team trains against the rule team and is saved as a model folder. */
+/** {@code train}: a learning team trains against the rule team (or another opponent) and is saved as a model folder. */
 final class TrainCommand implements Command {
     @Override
     public String name() {
@@ -26,7 +26,7 @@ final class TrainCommand implements Command {
 
     @Override
     public String summary() {
-        return "train a learning team against the rule team into a model folder";
+        return "train a learning team against the rule team (or another opponent) into a model folder";
     }
 
     @Override
@@ -36,7 +36,7 @@ final class TrainCommand implements Command {
                          [--opponent P] [--threads N] [--lockstep] [--quiet]
 
             Trains 10 learners (the keeper plays by the rules) against the rule-based
-            team, learning as they play, and writes the model folder DIR
+            team (or --opponent), learning as they play, and writes the model folder DIR
             (manifest.properties, experience-<number>.csv, network-<number>.txt).
             If DIR already holds a model of the same variant, training continues from it.
             With a network, each retraining runs while the next match is played, which

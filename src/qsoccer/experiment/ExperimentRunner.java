@@ -187,8 +187,12 @@ public final class ExperimentRunner {
         for (Shard.Job j : myJobs()) {
             expected += (long) config.evaluationOpponents().size() * (j.learns() ? config.blocks() : 1);
             if (j.learns()) {
-                ModelFolder.Header h = ModelFolder.header(stateDir(j.team(), j.seed()));
-                boolean model = h != null && h.matchesTrained() == config.trainingMatches();
+                Path state = stateDir(j.team(), j.seed());
+                // A save stopped half way is finished (or undone) first, as a resume would.
+                ModelFolder.recover(state);
+                ModelFolder.Header h = ModelFolder.header(state);
+                boolean model = h != null && h.variant().equals(j.team()) && h.matchesTrained() == config.trainingMatches()
+                        && h.seed() == Seeds.derive(config.seed(), Seeds.of(j.team()), j.seed());
                 boolean replay = keeper == null || j.seed() != 0 || Files.isRegularFile(out.resolve(REPLAYS)
                         .resolve(j.team() + ".qsr"));
                 if (!model || !replay) {
@@ -320,6 +324,10 @@ public final class ExperimentRunner {
             }
             // An editor's byte-order mark and blank lines say nothing; the file is rewritten without.
             String header = lines.get(0).startsWith("\uFEFF") ? lines.get(0).substring(1) : lines.get(0);
+            if (header.startsWith("variant,seed,block,")) {
+                throw new BadInputException(f + ":1: written by an earlier qsoccer (no opponent and shot columns); "
+                        + "use another --out, or delete the folder to start again");
+            }
             if (!header.equals(ResultRow.HEADER)) {
                 throw new BadInputException(f + ":1: not the results header; delete the folder to start again");
             }
@@ -355,7 +363,7 @@ public final class ExperimentRunner {
      * MAE and agreement between 0 and 1 for a team with a network, none for the others).
      */
     private String whyNotOurs(ResultRow row) {
-        boolean reference = Lineups.isWord(row.variant());
+        boolean reference = row.variant().equals("rule") || row.variant().equals("random");
         Variant variant = config.variants().stream().filter(v -> v.name().equals(row.variant())).findFirst()
                 .orElse(null);
         if (!reference && variant == null) {
@@ -369,7 +377,8 @@ public final class ExperimentRunner {
             return "seed " + row.seed() + " is not one of its 1 to " + config.seeds();
         }
         if (myJobs().stream().noneMatch(j -> j.team().equals(row.variant()) && j.seed() + 1 == row.seed())) {
-            return row.variant() + " seed " + row.seed() + " is not a job of shard " + shard;
+            return row.variant() + " seed " + row.seed() + " is not a job of " + (shard == null ? "this experiment"
+                    : "shard " + shard);
         }
         if (reference ? row.block() != 0 : row.block() < 1 || row.block() > config.blocks()) {
             return "block " + row.block() + (reference ? ", where a reference team has block 0"

@@ -16,10 +16,6 @@ public final class Ladder {
     /** One team against one level at its last block, with the first block it won more than it lost. */
     public record Cell(String team, String level, int wins, int draws, int losses, Stats.Interval goalDiff,
                        int firstWinningBlock, int firstWinningMatches, int lastBlock) {
-        /** Whether the team won more than it lost at its last block. */
-        public boolean winsMoreThanLoses() {
-            return wins > losses;
-        }
     }
 
     /** The cells of every team (in order) against every level (in order) that the rows hold. */

@@ -33,11 +33,6 @@ public record ResultRow(String variant, String opponent, int seed, int block, in
         return matches() == 0 ? 0 : (double) (goalsFor - goalsAgainst) / matches();
     }
 
-    /** Whether the row's team and seed are the other row's (its opponent and block aside). */
-    public boolean sameTeam(ResultRow o) {
-        return variant.equals(o.variant) && seed == o.seed;
-    }
-
     /** The row as CSV. */
     public String csv() {
         return variant + "," + opponent + "," + seed + "," + block + "," + trainingMatches + "," + wins + "," + draws

@@ -135,6 +135,9 @@ public final class Summary {
         if (opponent.equals("rule")) {
             return "the full rule-based team (`rule`)";
         }
+        if (opponent.equals("random")) {
+            return "the random team (`random`)";
+        }
         double p = qsoccer.policy.RuleLevel.parse(opponent).noise();
         return String.format(Locale.ROOT, "`%s`, the rule-based team with %.0f %% of its outfield decisions made at random",
                 opponent, 100 * p);

@@ -1,7 +1,5 @@
 package qsoccer.policy;
 
-import java.util.Locale;
-
 import qsoccer.io.BadInputException;
 
 /**
@@ -79,7 +77,8 @@ public record RuleLevel(double noise) {
         if (noise == MEDIUM.noise) {
             return "rule:medium";
         }
-        return "rule:" + String.format(Locale.ROOT, "%s", noise);
+        // Plain digits, as parse reads them back (Double.toString writes 1.0E-4).
+        return "rule:" + java.math.BigDecimal.valueOf(noise).stripTrailingZeros().toPlainString();
     }
 
     /** The outfield policy of this level: the rule policy itself for the full team. */

@@ -152,7 +152,7 @@ class MatchCommandTest {
         expectUserError(CliRunner.run("match", "--replay", "--seed", "3"), "--replay needs a value");
         expectUserError(CliRunner.run("match", "--quiet", "--quiet"), "--quiet is given twice");
         expectUserError(CliRunner.run("match", "--minutes", "1e-9"), "--minutes: must be at least one time step");
-        expectUserError(CliRunner.run("match", "--home", ""), "--home: expected random, rule, rule:easy, rule:medium, rule:hard or rule:P with P a share in [0, 1] or a model folder, got \"\"");
+        expectUserError(CliRunner.run("match", "--home", ""), "--home: expected random, rule, rule:easy, rule:medium, rule:hard or rule:P with P a share in [0, 1], or a model folder; got \"\"");
         expectUserError(CliRunner.run("experiment", "--out", "", "--quick"), "--out: empty folder name");
         expectUserError(CliRunner.run("experiment", "--variants", "plain,", "--quick"), "empty name in \"plain,\"");
         expectUserError(CliRunner.run("train", "--variant", "decompose+decompose", "--model", "x"), "names decompose twice");

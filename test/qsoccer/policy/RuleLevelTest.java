@@ -30,7 +30,9 @@ class RuleLevelTest {
                 "a level's share is that level");
         assertEquals("rule:0.25", RuleLevel.parse("rule:0.25").spec());
         assertEquals("rule:0.25", RuleLevel.parse("rule:.250").spec());
-        assertEquals("rule:1.0", RuleLevel.parse("rule:1").spec());
+        assertEquals("rule:1", RuleLevel.parse("rule:1").spec());
+        assertEquals("rule:0.0001", RuleLevel.parse("rule:0.0001").spec(), "no exponent, so that it reads back");
+        assertEquals(1e-4, RuleLevel.parse(RuleLevel.parse("rule:0.0001").spec()).noise());
         assertEquals(0.25, RuleLevel.parse("rule:0.25").noise());
         assertTrue(RuleLevel.EASY.noise() > RuleLevel.MEDIUM.noise() && RuleLevel.MEDIUM.noise() > 0);
     }
@@ -63,7 +65,7 @@ class RuleLevelTest {
             if (role == Role.GK) {
                 assertSame(RulePolicy.class, side[k].getClass());
             } else {
-                assertEquals("rule:1.0", side[k].name());
+                assertEquals("rule:1", side[k].name());
             }
         }
     }
