@@ -176,8 +176,8 @@ public final class Summary {
                     learners.size() == 1 || Math.round(100 * minLoss) == Math.round(100 * maxLoss) ? ""
                             : "-" + Math.round(100 * maxLoss), learners.size() == 1 ? "its" : "their",
                     references(rule, random)));
-            sb.append(ahead.isEmpty() ? ". " : " (" + names(ahead) + " won more than lost, but not clearly"
-                    + " over the seeds). ");
+            sb.append(ahead.isEmpty() ? ". " : ". " + names(ahead) + (ahead.size() == 1 ? " wins" : " win")
+                    + " more than " + (ahead.size() == 1 ? "it loses" : "they lose") + ", but not clearly over the seeds. ");
         } else {
             sb.append(names(beat)).append(beat.size() == 1 ? " beats " : " beat ").append(opp)
                     .append(": more wins than losses, and a goal difference per match above zero over the seeds. ");
