@@ -42,7 +42,7 @@ final class ExperimentCommand implements Command {
             usage: experiment [--variants LIST] [--seeds K] [--blocks B] [--train-per-block T]
                               [--eval-matches E] [--minutes M] [--seed N] [--opponent P]
                               [--ladder] [--threads N] [--quick] [--out DIR] [--quiet]
-                              [--shard K/N | --list-jobs N]
+                              [--keep-models] [--shard K/N | --list-jobs N]
                    experiment --merge --out DIR SHARD_DIR...
 
             For each variant and seed a learning team trains against the opponent (the
@@ -51,8 +51,9 @@ final class ExperimentCommand implements Command {
             with no learning. The rule and random teams are evaluated too, as reference
             lines. Writes to DIR: experiment.properties (the arguments), results.csv,
             learning-curve.png, goal-difference.png, knowledge.png, summary.md (with
-            --ladder also ladder.png), models/ (each team's model after its last block) and
-            replays/ (an evaluation match of each variant's last block, for view). A run that is
+            --ladder also ladder.png), models/ (each variant's model after its last block,
+            of the first seed, or of every seed with --keep-models) and replays/ (an
+            evaluation match of each variant's last block, for view). A run that is
             stopped can be started again with the same arguments and --out: it goes on from
             its last finished block and ends with the same results.csv.
 
@@ -77,6 +78,8 @@ final class ExperimentCommand implements Command {
               --quick              a small run for a first look: %d seeds, %d blocks of %d,
                                    %d evaluation matches, %s-minute matches (under a minute)
               --out DIR            output folder (default results)
+              --keep-models        keep every seed's final model in models/ (by default
+                                   only the first seed's are kept once a job is done)
 
             On a cluster (see the README's "On a cluster"):
               --shard K/N          play only the K-th of N shares of the jobs (one job is a
@@ -98,7 +101,7 @@ final class ExperimentCommand implements Command {
     public int run(String[] args, PrintStream out, PrintStream err) {
         // The charts are pictures, drawn without a display.
         Headless.ensure();
-        Options o = Options.parse(name(), args, VALUED, Set.of("quick", "quiet", "ladder", "merge"));
+        Options o = Options.parse(name(), args, VALUED, Set.of("quick", "quiet", "ladder", "merge", "keep-models"));
         if (o.flag("merge")) {
             return merge(o, out, err);
         }
@@ -131,7 +134,7 @@ final class ExperimentCommand implements Command {
         }
         progress.onInterrupt(ExperimentProgress.interruptMessage(dir));
         ExperimentRunner runner = new ExperimentRunner(c, shard, dir, threads, new ExperimentProgress(progress),
-                Recorder::record);
+                Recorder::record).keepAllModels(o.flag("keep-models"));
         List<ResultRow> rows;
         try {
             rows = runner.run();
@@ -183,7 +186,7 @@ final class ExperimentCommand implements Command {
                         + " the shards), not --" + v);
             }
         }
-        for (String f : new String[] {"quick", "ladder"}) {
+        for (String f : new String[] {"quick", "ladder", "keep-models"}) {
             if (o.flag(f)) {
                 throw new BadInputException("--merge takes the shard folders and --out only (the arguments are read from"
                         + " the shards), not --" + f);

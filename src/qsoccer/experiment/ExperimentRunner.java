@@ -63,6 +63,8 @@ public final class ExperimentRunner {
     private final List<ResultRow> rows = new ArrayList<>();
     private final AtomicLong unitsDone = new AtomicLong();
     private long unitsTotal;
+    /** Whether the models of every seed are kept, not only the first seed's (set before {@link #run}). */
+    private boolean keepAllModels;
     /** For tests: fail after this many new rows, as a killed run would stop (0: never). */
     int stopAfterRows;
     private int newRows;
@@ -93,6 +95,21 @@ public final class ExperimentRunner {
         this.threads = Math.max(1, threads);
         this.progress = progress;
         this.keeper = keeper;
+    }
+
+    /**
+     * Keeps every seed's final model in {@code models/}. By default only the first seed's are
+     * kept once a job is done (the other seeds' folders, most of an experiment's size, are
+     * deleted): the results, the charts and the replays come from the rows and the first seed.
+     */
+    public ExperimentRunner keepAllModels(boolean keep) {
+        this.keepAllModels = keep;
+        return this;
+    }
+
+    /** Whether a finished job of this seed (0-based) keeps its model folder. */
+    private boolean keepsModel(int seed) {
+        return keepAllModels || seed == 0;
     }
 
     /** Runs (or resumes) the experiment and returns all rows in their final order. */
@@ -186,8 +203,9 @@ public final class ExperimentRunner {
         long expected = 0;
         for (Shard.Job j : myJobs()) {
             expected += (long) config.evaluationOpponents().size() * (j.learns() ? config.blocks() : 1);
-            if (j.learns()) {
-                Path state = stateDir(j.team(), j.seed());
+            Path state = stateDir(j.team(), j.seed());
+            // A model not kept (a later seed's, by default) is finished by its rows alone.
+            if (j.learns() && (j.seed() == 0 || Files.exists(state))) {
                 // A save stopped half way is finished (or undone) first, as a resume would.
                 ModelFolder.recover(state);
                 ModelFolder.Header h = ModelFolder.header(state);
@@ -486,6 +504,21 @@ public final class ExperimentRunner {
         }
     }
 
+    /** Deletes a finished job's model folder (its files, then the folder), if it is there. */
+    private static void deleteModel(Path state) {
+        if (!Files.isDirectory(state)) {
+            return;
+        }
+        try (var files = Files.list(state)) {
+            for (Path f : (Iterable<Path>) files::iterator) {
+                Files.deleteIfExists(f);
+            }
+            Files.deleteIfExists(state);
+        } catch (IOException e) {
+            throw new BadInputException("--out: cannot delete " + state + ": " + AtomicFiles.describe(e));
+        }
+    }
+
     /** Where a job keeps its team between blocks (and, at the end, the last block's model). */
     Path stateDir(String variant, int seed) {
         return out.resolve(MODELS).resolve(variant + "-seed" + (seed + 1));
@@ -589,6 +622,9 @@ public final class ExperimentRunner {
             if (seed == 0 && keeper != null) {
                 keepReplay(team, home, away);
             }
+            if (!keepsModel(seed)) {
+                deleteModel(state);
+            }
         }
 
         /**
@@ -599,6 +635,11 @@ public final class ExperimentRunner {
         boolean finished(Path state, int firstMissing) {
             if (firstMissing <= config.blocks()) {
                 return false;
+            }
+            if (!keepsModel(seed)) {
+                // Its rows are all there; its model, once done, is not kept.
+                deleteModel(state);
+                return true;
             }
             ModelFolder.Header h = ModelFolder.header(state);
             return h != null && h.variant().equals(name) && h.seed() == runSeed()

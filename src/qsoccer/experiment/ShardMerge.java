@@ -182,7 +182,9 @@ public final class ShardMerge {
                     if (!p.shard().holds(j) || !j.learns()) {
                         continue;
                     }
-                    copyTree(p.runner().modelDir(j), whole.modelDir(j));
+                    if (Files.isDirectory(p.runner().modelDir(j))) {
+                        copyTree(p.runner().modelDir(j), whole.modelDir(j));
+                    }
                     Path replay = p.runner().replayFile(j.team());
                     if (j.seed() == 0 && Files.isRegularFile(replay)) {
                         copyFile(replay, whole.replayFile(j.team()));

@@ -59,9 +59,12 @@ class ShardIT {
 
     private static void assertSameFiles(Path a, Path b) throws IOException {
         for (String f : new String[] {"results.csv", "summary.md", "experiment.properties", "learning-curve.png",
-            "replays/proposed.qsr", "models/plain-seed2/manifest.properties"}) {
+            "replays/proposed.qsr", "models/plain-seed1/manifest.properties"}) {
             assertEquals(-1L, Files.mismatch(a.resolve(f), b.resolve(f)), f);
         }
+        // Only the first seed's models are kept, in a merge as in one process.
+        assertFalse(Files.exists(a.resolve("models/plain-seed2")));
+        assertFalse(Files.exists(b.resolve("models/plain-seed2")));
     }
 
     @Test

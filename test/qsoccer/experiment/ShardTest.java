@@ -77,6 +77,28 @@ class ShardTest {
     }
 
     @Test
+    void onlyTheFirstSeedsModelsAreKeptUnlessAsked() throws IOException {
+        Path pruned = tmp.resolve("pruned");
+        List<ResultRow> rows = new ExperimentRunner(SMALL, pruned, 1, null).run();
+        assertTrue(Files.isRegularFile(pruned.resolve("models/plain-seed1/manifest.properties")));
+        assertFalse(Files.exists(pruned.resolve("models/plain-seed2")), "a later seed's model, once done, goes");
+        String csv = Files.readString(pruned.resolve("results.csv"));
+        // A rerun finds every job done by its rows and plays nothing again.
+        long[] reports = {0};
+        assertEquals(rows, new ExperimentRunner(SMALL, pruned, 1, (what, share) -> {
+            if (what.contains("training")) {
+                reports[0]++;
+            }
+        }).run());
+        assertEquals(0, reports[0], "no training match played again");
+        assertFalse(Files.exists(pruned.resolve("models/plain-seed2")));
+        assertEquals(csv, Files.readString(pruned.resolve("results.csv")));
+        Path kept = tmp.resolve("kept");
+        assertEquals(rows, new ExperimentRunner(SMALL, kept, 1, null).keepAllModels(true).run());
+        assertTrue(Files.isRegularFile(kept.resolve("models/plain-seed2/manifest.properties")));
+    }
+
+    @Test
     void aMergeChecksEveryShardBeforeItWritesAnything() throws IOException {
         Path a = tmp.resolve("a");
         Path b = tmp.resolve("b");
