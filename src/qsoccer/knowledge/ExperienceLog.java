@@ -39,6 +39,8 @@ public final class ExperienceLog {
     private final int[] actions;
     private final double[] times;
     private final double maxSeconds;
+    /** What a next state is worth in a chain's targets (the thesis's: its highest Q). */
+    private ActionChoice valueRule = ActionChoice.GREEDY;
     /** Ring position of the oldest kept decision. */
     private int head;
     private int count;
@@ -64,6 +66,14 @@ public final class ExperienceLog {
         actions = new int[maxDecisions];
         times = new double[maxDecisions];
         this.maxSeconds = maxSeconds;
+    }
+
+    /**
+     * Sets what a next state is worth in the targets {@code gamma * V(s')}: {@link ActionChoice#GREEDY}
+     * (the default) its highest Q, as the thesis's rule has it; another rule the Q of its choice.
+     */
+    public void valueRule(ActionChoice rule) {
+        valueRule = rule;
     }
 
     /** The chain length cap. */
@@ -159,7 +169,7 @@ public final class ExperienceLog {
                     if (newestTime - times[at] > maxSeconds) {
                         break;
                     }
-                    target = gamma * table.maxQ(next);
+                    target = gamma * valueRule.value(table, next);
                 }
                 table.update(inputs[at], actions[at], target);
                 next = inputs[at];

@@ -37,6 +37,39 @@ public final class TrainingSet {
         return new TrainingSet(f.inputs, f.actions, f.rewards, f.frequencies, f.stateVisits);
     }
 
+    /**
+     * Filters a table keeping, for each distinct input vector, the action {@code choice} picks
+     * over all its seen actions; with {@link ActionChoice#GREEDY} the same as {@link #build(QTable)}.
+     */
+    public static TrainingSet build(QTable merged, ActionChoice choice) {
+        if (choice == ActionChoice.GREEDY) {
+            return build(merged);
+        }
+        int n = merged.states();
+        long[] inputs = new long[n];
+        int[] actions = new int[n];
+        double[] rewards = new double[n];
+        int[] frequencies = new int[n];
+        int[] stateVisits = new int[n];
+        int[] at = {-1};
+        long[] current = {0};
+        merged.forEach((in, a, f, q) -> {
+            int i = at[0];
+            if (i < 0 || in != current[0]) {
+                i = ++at[0];
+                current[0] = in;
+                inputs[i] = in;
+                actions[i] = choice.choose(merged, in, QTable.ALL_ACTIONS);
+            }
+            stateVisits[i] = (int) Math.min(Integer.MAX_VALUE, (long) stateVisits[i] + f);
+            if (a == actions[i]) {
+                rewards[i] = q;
+                frequencies[i] = f;
+            }
+        });
+        return new TrainingSet(inputs, actions, rewards, frequencies, stateVisits);
+    }
+
     /** The number of examples. */
     public int size() {
         return inputs.length;

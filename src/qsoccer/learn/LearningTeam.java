@@ -6,6 +6,7 @@ import java.util.SplittableRandom;
 import java.util.concurrent.Callable;
 
 import qsoccer.action.Action;
+import qsoccer.knowledge.ActionChoice;
 import qsoccer.knowledge.QTable;
 import qsoccer.knowledge.TrainingSet;
 import qsoccer.match.Match;
@@ -39,8 +40,11 @@ public final class LearningTeam {
      * so that the cost per match stays the same as knowledge grows.
      */
     public static final long RETRAIN_STEPS = 20_000;
+    /** The evidence rule's confidence width c (switch {@code evidence}; see {@link ActionChoice#evidence}). */
+    public static final double EVIDENCE_C = 60;
 
     private final Variant variant;
+    private final ActionChoice choice;
     private final TeamSheet sheet;
     private final long seed;
     private final Learner[] bySlot = new Learner[Match.TEAM_SIZE];
@@ -71,6 +75,7 @@ public final class LearningTeam {
     /** A team that knows nothing yet. */
     public LearningTeam(Variant variant, TeamSheet sheet, long seed) {
         this.variant = variant;
+        this.choice = variant.evidence() ? ActionChoice.evidence(EVIDENCE_C) : ActionChoice.GREEDY;
         this.sheet = sheet;
         this.seed = seed;
         for (int r = 0; r < roleBase.length; r++) {
@@ -80,6 +85,7 @@ public final class LearningTeam {
             PlayerSheet ps = sheet.players().get(k);
             if (ps.role() != Role.GK) {
                 Learner l = new Learner(k, ps.number(), ps.role());
+                l.log.valueRule(choice);
                 bySlot[k] = l;
                 learners.add(l);
             }
@@ -88,6 +94,29 @@ public final class LearningTeam {
 
     public Variant variant() {
         return variant;
+    }
+
+    /** How the team's tables choose a state's action and value it (the thesis's greedy rule, or the evidence rule). */
+    public ActionChoice choice() {
+        return choice;
+    }
+
+    /**
+     * The learner whose table an observed opponent's decisions go into (switch {@code observe}):
+     * the one in the same sheet slot when he has the same role, else the first of that role;
+     * null for a role the team has no learner of (the keeper).
+     */
+    Learner observerOf(int slot, Role role) {
+        Learner same = bySlot[slot];
+        if (same != null && same.role == role) {
+            return same;
+        }
+        for (Learner l : learners) {
+            if (l.role == role) {
+                return l;
+            }
+        }
+        return null;
     }
 
     public TeamSheet sheet() {
@@ -153,9 +182,15 @@ public final class LearningTeam {
             if (variant.network()) {
                 brain = l.network == null ? new RandomPolicy() : sharedBrain(brains, l.network, explain);
             } else {
-                brain = new TablePolicy(l.table);
+                brain = new TablePolicy(l.table, choice);
             }
-            p[k] = epsilon > 0 ? new ExplorePolicy(brain, epsilon) : brain;
+            if (epsilon <= 0) {
+                p[k] = brain;
+            } else if (variant.explore()) {
+                p[k] = new ExplorePolicy(brain, ExplorePolicy.WITH_BALL, ExplorePolicy.WITHOUT_BALL);
+            } else {
+                p[k] = new ExplorePolicy(brain, epsilon);
+            }
         }
         return p;
     }
@@ -379,7 +414,7 @@ public final class LearningTeam {
      */
     private Retrained retrain(Learner l, QTable data, Network start, int match) {
         long t0 = System.nanoTime();
-        TrainingSet set = TrainingSet.build(data);
+        TrainingSet set = TrainingSet.build(data, choice);
         long t1 = System.nanoTime();
         if (set.size() == 0) {
             return new Retrained(l, null, null, t1 - t0, 0);

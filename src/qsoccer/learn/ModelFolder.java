@@ -218,6 +218,13 @@ public final class ModelFolder {
         m.append("decompose=").append(v.decompose()).append('\n');
         m.append("transfer=").append(v.transfer()).append('\n');
         m.append("network=").append(v.network()).append('\n');
+        if (!v.thesisOnly()) {
+            // qsoccer's extensions; a thesis variant's manifest stays as it was, and one without
+            // these keys (written before them) reads them as off.
+            for (String s : Variant.SWITCHES.subList(3, Variant.SWITCHES.size())) {
+                m.append(s).append('=').append(v.has(s)).append('\n');
+            }
+        }
         m.append("seed=").append(team.seed()).append('\n');
         m.append("matches_trained=").append(team.matchesTrained()).append('\n');
         m.append("mae=").append(format(team.mae())).append('\n');
@@ -382,7 +389,9 @@ public final class ModelFolder {
             throw new BadInputException(manifest + ": bad format_version " + version);
         }
         Variant v = new Variant(bool(p, manifest, "decompose"), bool(p, manifest, "transfer"),
-                bool(p, manifest, "network"));
+                bool(p, manifest, "network"), optionalBool(p, manifest, "observe"),
+                optionalBool(p, manifest, "evidence"), optionalBool(p, manifest, "credit"),
+                optionalBool(p, manifest, "explore"));
         String named = required(p, manifest, "variant");
         Variant byName;
         try {
@@ -391,8 +400,14 @@ public final class ModelFolder {
             throw new BadInputException(manifest + ": " + e.getMessage());
         }
         if (!byName.equals(v)) {
+            StringBuilder more = new StringBuilder();
+            for (String s : Variant.SWITCHES.subList(3, Variant.SWITCHES.size())) {
+                if (v.has(s) || byName.has(s)) {
+                    more.append(", ").append(s).append('=').append(v.has(s));
+                }
+            }
             throw new BadInputException(manifest + ": variant " + named + " does not match decompose=" + v.decompose()
-                    + ", transfer=" + v.transfer() + ", network=" + v.network());
+                    + ", transfer=" + v.transfer() + ", network=" + v.network() + more);
         }
         nonNegative(p, manifest, "knowledge");
         nonNegative(p, manifest, "training_set");
@@ -489,6 +504,11 @@ public final class ModelFolder {
         } catch (NumberFormatException e) {
             throw new BadInputException(file + ": " + key + " must be a whole number, got \"" + s + "\"");
         }
+    }
+
+    /** A switch that manifests written before it do not hold: absent means off. */
+    private static boolean optionalBool(Properties p, Path file, String key) {
+        return p.getProperty(key) != null && bool(p, file, key);
     }
 
     private static boolean bool(Properties p, Path file, String key) {

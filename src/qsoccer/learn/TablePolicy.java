@@ -1,6 +1,7 @@
 package qsoccer.learn;
 
 import qsoccer.action.Action;
+import qsoccer.knowledge.ActionChoice;
 import qsoccer.knowledge.QTable;
 import qsoccer.policy.Decision;
 import qsoccer.policy.Policy;
@@ -12,10 +13,17 @@ import qsoccer.policy.RandomPolicy;
  */
 public final class TablePolicy implements Policy {
     private final QTable table;
+    private final ActionChoice choice;
 
     /** A policy reading (not copying) this table, so it follows the table as it learns. */
     public TablePolicy(QTable table) {
+        this(table, ActionChoice.GREEDY);
+    }
+
+    /** The same, choosing by {@code choice} instead of the highest average. */
+    public TablePolicy(QTable table, ActionChoice choice) {
         this.table = table;
+        this.choice = choice;
     }
 
     /** The table behind the choices. */
@@ -25,7 +33,7 @@ public final class TablePolicy implements Policy {
 
     @Override
     public int choose(Decision d) {
-        int best = table.best(d.inputs, d.legalMask);
+        int best = choice.choose(table, d.inputs, d.legalMask);
         int seen = table.actionsSeen(d.inputs) & d.legalMask;
         d.hasScores = seen != 0;
         if (d.hasScores) {

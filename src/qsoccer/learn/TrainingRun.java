@@ -26,7 +26,9 @@ public final class TrainingRun {
      * One training match: the team (home, exploring) against the opponent (away: its 11 policies
      * in sheet order) on {@code seed}, learning as it plays, then the between-match work
      * (transfer, filter, networks; overlapped, the retraining goes on while the next training
-     * match is played: {@link LearningTeam#afterMatch}).
+     * match is played: {@link LearningTeam#afterMatch}). With qsoccer's switches, the learners
+     * also observe the opponents ({@code observe}) and goals are credited along the possession
+     * ({@code credit}).
      */
     public static MatchReport trainOne(LearningTeam team, TeamSheet opponentSheet, Policy[] opponent, long seed,
                                        double minutes) {
@@ -36,6 +38,14 @@ public final class TrainingRun {
         System.arraycopy(opponent, 0, all, Match.TEAM_SIZE, Match.TEAM_SIZE);
         Simulation sim = new Simulation(team.sheet(), opponentSheet, minutes, seed, all);
         RewardTracker tracker = new RewardTracker(team, Side.HOME, sim);
+        Variant v = team.variant();
+        Observation observed = v.observe() ? Observation.attach(team, Side.AWAY, sim) : null;
+        if (v.credit()) {
+            new GoalCredit(Side.HOME, sim, slot -> team.learner(slot) == null ? null : team.learner(slot).table);
+            if (observed != null) {
+                new GoalCredit(Side.AWAY, sim, observed::table);
+            }
+        }
         team.tablesChanging();
         long t0 = System.nanoTime();
         sim.run();

@@ -267,4 +267,29 @@ class ModelFolderTest {
         Files.writeString(manifest, text + "seed=5\n");
         assertEquals(manifest + ": seed is given twice", refusal(dir));
     }
+
+    @Test
+    void qsoccersSwitchesAreSavedAndAThesisManifestHoldsNoneOfThem() throws IOException {
+        LearningTeam t = new LearningTeam(Variant.parse("decompose+network+observe+credit"), TeamSheet.defaultHome(), 3);
+        Teams.fillRandomly(t, new SplittableRandom(4), 50);
+        t.afterMatch();
+        Path dir = tmp.resolve("ext");
+        ModelFolder.save(t, dir);
+        String m = Files.readString(dir.resolve(ModelFolder.MANIFEST));
+        assertTrue(m.contains("variant=decompose+network+observe+credit\n"), m);
+        assertTrue(m.contains("observe=true\nevidence=false\ncredit=true\nexplore=false\n"), m);
+        assertEquals(t.variant(), ModelFolder.load(dir, TeamSheet.defaultHome()).variant());
+        LearningTeam p = new LearningTeam(Variant.PROPOSED, TeamSheet.defaultHome(), 3);
+        Teams.fillRandomly(p, new SplittableRandom(4), 50);
+        p.afterMatch();
+        Path pdir = tmp.resolve("thesis");
+        ModelFolder.save(p, pdir);
+        String pm = Files.readString(pdir.resolve(ModelFolder.MANIFEST));
+        assertFalse(pm.contains("observe") || pm.contains("evidence") || pm.contains("credit") || pm.contains("explore"), pm);
+        assertEquals(Variant.PROPOSED, ModelFolder.load(pdir, TeamSheet.defaultHome()).variant());
+        // A manifest whose switches say less than its name is refused.
+        Files.writeString(dir.resolve(ModelFolder.MANIFEST), m.replace("credit=true", "credit=false"));
+        BadInputException e = assertThrows(BadInputException.class, () -> ModelFolder.load(dir, TeamSheet.defaultHome()));
+        assertTrue(e.getMessage().contains("credit=false"), e.getMessage());
+    }
 }

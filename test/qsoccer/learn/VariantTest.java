@@ -36,4 +36,25 @@ class VariantTest {
         assertThrows(BadInputException.class, () -> Variant.parse("best"));
         assertThrows(BadInputException.class, () -> Variant.parse("decompose+magic"));
     }
+
+    @Test
+    void qsoccersSwitchesComposeWithTheThesisOnes() {
+        Variant v = Variant.parse("decompose+transfer+network+observe");
+        assertEquals(new Variant(true, true, true, true, false, false, false), v);
+        assertEquals("decompose+transfer+network+observe", v.name());
+        assertEquals(v, Variant.parse("observe+proposed"));
+        assertEquals(new Variant(false, false, false, false, true, true, false), Variant.parse("credit+evidence"));
+        assertEquals("evidence+credit", Variant.parse("credit+evidence").name());
+        assertEquals(Variant.ENHANCED, Variant.parse("enhanced"));
+        assertEquals("enhanced", Variant.parse(Variant.ENHANCED.name()).name());
+        for (String s : Variant.SWITCHES) {
+            assertEquals(s.equals("decompose") ? "decomposition" : s, Variant.parse(s).name());
+        }
+        assertThrows(BadInputException.class, () -> Variant.parse("observe+observe"));
+        assertThrows(BadInputException.class, () -> Variant.parse("proposed+network"));
+        // The thesis's 8 combinations are unchanged: none has an extension.
+        for (Variant x : Variant.all()) {
+            assertEquals(true, x.thesisOnly());
+        }
+    }
 }
