@@ -57,7 +57,8 @@ final class ExperimentCommand implements Command {
             its last finished block and ends with the same results.csv.
 
               --variants LIST      comma-separated presets (proposed, decomposition, transfer,
-                                   plain) or switch sets (decompose+network ...), or all
+                                   plain, enhanced) or switch sets (decompose+network,
+                                   proposed+observe ...; see train --help), or all
                                    for the 8 combinations (default: the four presets)
               --seeds K            seeds per variant (default %d)
               --blocks B           training blocks (default %d)

@@ -45,8 +45,11 @@ final class TrainCommand implements Command {
             differs from training in one (with --lockstep it does not). The model is saved
             after the last match: a run stopped before (Ctrl-C) leaves DIR as it was.
 
-              --variant V   proposed, decomposition, transfer, plain, or switches joined
-                            by '+': decompose, transfer, network (e.g. decompose+network)
+              --variant V   proposed, decomposition, transfer, plain (the thesis's),
+                            enhanced (qsoccer's best), or switches joined by '+':
+                            decompose, transfer, network (the thesis's), observe,
+                            evidence, credit, explore (qsoccer's; e.g.
+                            decompose+transfer+network+observe)
               --model DIR   the model folder to write
               --matches N   training matches (default 30)
               --seed N      the run's seed (default 1); a continued run keeps the
