@@ -47,23 +47,38 @@ public interface ActionChoice {
      * by 60, one tried 36 times by 10.
      */
     static ActionChoice evidence(double c) {
-        return new Evidence(c);
+        return new Evidence(c, null);
     }
 
-    /** The rule of {@link #evidence}. */
-    record Evidence(double c) implements ActionChoice {
+    /**
+     * The evidence rule with a teacher: the incumbent is the action most often seen taken in the
+     * state in {@code taught} (the opponents' decisions the learners observed; ties: the higher
+     * average, then the lowest id), when some legal action of the state was; otherwise, and for
+     * the challengers' bounds, as {@link #evidence}. Counting the learners' own visits would let
+     * them vote for their own habits: an action the network plays in a state gains visits there
+     * match after match, becomes the incumbent, and the team drifts away from what the teacher
+     * does and from what the evidence says.
+     */
+    static ActionChoice evidence(double c, QTable taught) {
+        return new Evidence(c, taught);
+    }
+
+    /** The rule of {@link #evidence}; {@code taught} null for none. */
+    record Evidence(double c, QTable taught) implements ActionChoice {
         @Override
         public int choose(QTable table, long inputs, int legalMask) {
             int m = table.actionsSeen(inputs) & legalMask;
             if (m == 0) {
                 return 0;
             }
+            // With a teacher seen in this state, his votes pick the incumbent; else the visits.
+            QTable votes = taught != null && (taught.actionsSeen(inputs) & m) != 0 ? taught : table;
             int incumbent = 0;
             int incVisits = 0;
             double incQ = 0;
             for (int s = m; s != 0; s &= s - 1) {
                 int a = Integer.numberOfTrailingZeros(s) + 1;
-                int v = table.visits(inputs, a);
+                int v = votes.visits(inputs, a);
                 double q = table.q(inputs, a);
                 if (incumbent == 0 || v > incVisits || (v == incVisits && q > incQ)) {
                     incumbent = a;

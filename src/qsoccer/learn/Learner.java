@@ -1,5 +1,6 @@
 package qsoccer.learn;
 
+import qsoccer.knowledge.ActionChoice;
 import qsoccer.knowledge.ExperienceLog;
 import qsoccer.knowledge.QTable;
 import qsoccer.match.Role;
@@ -15,6 +16,13 @@ public final class Learner {
     final ExperienceLog log = new ExperienceLog();
     QTable table = new QTable();
     Network network;
+    /**
+     * The opponents' decisions observed into his table, counted (switch teacher; shared by the
+     * role's learners with transfer), or null without the switch.
+     */
+    QTable taught;
+    /** How his table chooses and values a state (the team's rule, with his taught counts). */
+    ActionChoice choice = ActionChoice.GREEDY;
 
     Learner(int slot, int number, Role role) {
         this.slot = slot;

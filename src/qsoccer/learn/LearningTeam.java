@@ -44,7 +44,6 @@ public final class LearningTeam {
     public static final double EVIDENCE_C = 60;
 
     private final Variant variant;
-    private final ActionChoice choice;
     private final TeamSheet sheet;
     private final long seed;
     private final Learner[] bySlot = new Learner[Match.TEAM_SIZE];
@@ -75,7 +74,6 @@ public final class LearningTeam {
     /** A team that knows nothing yet. */
     public LearningTeam(Variant variant, TeamSheet sheet, long seed) {
         this.variant = variant;
-        this.choice = variant.evidence() ? ActionChoice.evidence(EVIDENCE_C) : ActionChoice.GREEDY;
         this.sheet = sheet;
         this.seed = seed;
         for (int r = 0; r < roleBase.length; r++) {
@@ -85,10 +83,24 @@ public final class LearningTeam {
             PlayerSheet ps = sheet.players().get(k);
             if (ps.role() != Role.GK) {
                 Learner l = new Learner(k, ps.number(), ps.role());
-                l.log.valueRule(choice);
                 bySlot[k] = l;
                 learners.add(l);
             }
+        }
+        QTable[] roleTaught = new QTable[Role.values().length];
+        for (Learner l : learners) {
+            if (variant.teacher()) {
+                if (!variant.transfer()) {
+                    l.taught = new QTable();
+                } else {
+                    if (roleTaught[l.role.ordinal()] == null) {
+                        roleTaught[l.role.ordinal()] = new QTable();
+                    }
+                    l.taught = roleTaught[l.role.ordinal()];
+                }
+            }
+            l.choice = choiceOf(variant, l.taught);
+            l.log.valueRule(l.choice);
         }
     }
 
@@ -96,9 +108,12 @@ public final class LearningTeam {
         return variant;
     }
 
-    /** How the team's tables choose a state's action and value it (the thesis's greedy rule, or the evidence rule). */
-    public ActionChoice choice() {
-        return choice;
+    /** How a variant's tables choose a state's action and value it: the thesis's greedy rule, or the evidence rule. */
+    private static ActionChoice choiceOf(Variant v, QTable taught) {
+        if (!v.evidence()) {
+            return ActionChoice.GREEDY;
+        }
+        return taught == null ? ActionChoice.evidence(EVIDENCE_C) : ActionChoice.evidence(EVIDENCE_C, taught);
     }
 
     /**
@@ -184,7 +199,7 @@ public final class LearningTeam {
             if (variant.network()) {
                 brain = l.network == null ? new RandomPolicy() : sharedBrain(brains, l.network, explain);
             } else {
-                brain = new TablePolicy(l.table, choice);
+                brain = new TablePolicy(l.table, l.choice);
             }
             if (epsilon <= 0) {
                 p[k] = brain;
@@ -361,7 +376,8 @@ public final class LearningTeam {
             // the network. In lockstep nothing else touches them until the retraining is done.
             QTable data = overlap ? l.table.copy() : l.table;
             Network start = l.network == null ? null : overlap ? l.network.copy() : l.network;
-            tasks.add(() -> retrain(l, data, start, match));
+            ActionChoice rule = overlap && l.taught != null ? choiceOf(variant, l.taught.copy()) : l.choice;
+            tasks.add(() -> retrain(l, data, start, match, rule));
         }
         // In lockstep this thread joins at once and is one of the retraining threads; overlapped,
         // it plays the next match first and then helps with what is left.
@@ -414,9 +430,9 @@ public final class LearningTeam {
      * Filters one learner's data (overlapped, a copy of it) into a training set and retrains
      * {@code start} on it, his network (overlapped, a copy), or a new one on his first retraining.
      */
-    private Retrained retrain(Learner l, QTable data, Network start, int match) {
+    private Retrained retrain(Learner l, QTable data, Network start, int match, ActionChoice rule) {
         long t0 = System.nanoTime();
-        TrainingSet set = TrainingSet.build(data, choice);
+        TrainingSet set = TrainingSet.build(data, rule);
         long t1 = System.nanoTime();
         if (set.size() == 0) {
             return new Retrained(l, null, null, t1 - t0, 0);

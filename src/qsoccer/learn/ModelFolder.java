@@ -391,7 +391,7 @@ public final class ModelFolder {
         Variant v = new Variant(bool(p, manifest, "decompose"), bool(p, manifest, "transfer"),
                 bool(p, manifest, "network"), optionalBool(p, manifest, "observe"),
                 optionalBool(p, manifest, "evidence"), optionalBool(p, manifest, "credit"),
-                optionalBool(p, manifest, "explore"));
+                optionalBool(p, manifest, "explore"), optionalBool(p, manifest, "teacher"));
         String named = required(p, manifest, "variant");
         Variant byName;
         try {

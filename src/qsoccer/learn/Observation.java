@@ -32,7 +32,7 @@ final class Observation implements RewardTracker.Receiver {
                 into[k] = team.observerOf(k, p.role);
                 if (into[k] != null) {
                     logs[k] = new ExperienceLog();
-                    logs[k].valueRule(team.choice());
+                    logs[k].valueRule(into[k].choice);
                 }
             }
         }
@@ -62,6 +62,11 @@ final class Observation implements RewardTracker.Receiver {
     @Override
     public void decided(int slot, Decision d, int action) {
         logs[slot].record(d.inputs, action, d.time);
+        QTable taught = into[slot].taught;
+        if (taught != null) {
+            // Switch teacher: what he chose here is a vote for the state's incumbent.
+            taught.update(d.inputs, action, 0);
+        }
     }
 
     @Override

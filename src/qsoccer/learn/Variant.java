@@ -20,28 +20,30 @@ import qsoccer.io.BadInputException;
  *                  chain's next-state value (qsoccer's; see {@link qsoccer.knowledge.ActionChoice})
  * @param credit    goal credit along the possession and a cost for conceding (qsoccer's; see {@link GoalCredit})
  * @param explore   exploration where decisions matter: more with the ball, little without (qsoccer's)
+ * @param teacher   with observe and evidence: the evidence rule's incumbent is the action the
+ *                  opponents were seen to take most often in the state (qsoccer's)
  */
 public record Variant(boolean decompose, boolean transfer, boolean network, boolean observe, boolean evidence,
-                      boolean credit, boolean explore) {
+                      boolean credit, boolean explore, boolean teacher) {
     public static final Variant PROPOSED = new Variant(true, true, true);
     public static final Variant DECOMPOSITION = new Variant(true, false, false);
     public static final Variant TRANSFER = new Variant(false, true, false);
     public static final Variant PLAIN = new Variant(false, false, false);
     /** qsoccer's best measured combination (see the README's "Learning that wins"). */
-    public static final Variant ENHANCED = new Variant(true, true, true, true, true, true, true);
+    public static final Variant ENHANCED = new Variant(true, true, true, true, true, true, true, true);
 
     /** The switch names in the order {@link #name()} joins them. */
     public static final List<String> SWITCHES = List.of("decompose", "transfer", "network", "observe", "evidence",
-            "credit", "explore");
+            "credit", "explore", "teacher");
 
     /** A variant of the thesis's three switches only. */
     public Variant(boolean decompose, boolean transfer, boolean network) {
-        this(decompose, transfer, network, false, false, false, false);
+        this(decompose, transfer, network, false, false, false, false, false);
     }
 
     /** Whether the variant uses only the thesis's switches. */
     public boolean thesisOnly() {
-        return !observe && !evidence && !credit && !explore;
+        return !observe && !evidence && !credit && !explore && !teacher;
     }
 
     /** Whether switch {@code name} (one of {@link #SWITCHES}) is on. */
@@ -54,6 +56,7 @@ public record Variant(boolean decompose, boolean transfer, boolean network, bool
             case "evidence" -> evidence;
             case "credit" -> credit;
             case "explore" -> explore;
+            case "teacher" -> teacher;
             default -> throw new IllegalArgumentException("no switch " + name);
         };
     }
@@ -99,7 +102,7 @@ public record Variant(boolean decompose, boolean transfer, boolean network, bool
     /** The variant with the switches of {@code mask} on, bit i for {@code SWITCHES.get(i)}. */
     private static Variant ofMask(int m) {
         return new Variant((m & 1) != 0, (m & 2) != 0, (m & 4) != 0, (m & 8) != 0, (m & 16) != 0, (m & 32) != 0,
-                (m & 64) != 0);
+                (m & 64) != 0, (m & 128) != 0);
     }
 
     /**

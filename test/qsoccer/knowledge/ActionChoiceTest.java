@@ -81,4 +81,27 @@ class ActionChoiceTest {
         plain.reward(50, g, 0.9);
         assertEquals(90.0, g.q(0b10L, 9), 1e-12);
     }
+
+    @Test
+    void withATeacherHisMostFrequentActionIsTheIncumbent() {
+        QTable t = table();
+        QTable taught = new QTable();
+        // The opponents were seen in S taking 4 three times and 1 once; 2 and 3 never.
+        taught.update(S, 4, 0);
+        taught.update(S, 4, 0);
+        taught.update(S, 4, 0);
+        taught.update(S, 1, 0);
+        ActionChoice teacher = ActionChoice.evidence(60, taught);
+        // Incumbent 4 (average 84); bounds: 1: 50 - 60/sqrt(40) = 40.51; 2: 40; 3: 55. None beats 84.
+        assertEquals(4, teacher.choose(t, S, QTable.ALL_ACTIONS));
+        assertEquals(84.0, teacher.value(t, S));
+        // Where the teacher took no legal action, the visits pick the incumbent as before.
+        assertEquals(1, teacher.choose(t, S, 0b0011));
+        // A challenger well above him at its bound replaces him: 5 tried 100 times at 95 (bound 89).
+        t.put(S, 5, 100, 95);
+        assertEquals(5, teacher.choose(t, S, QTable.ALL_ACTIONS));
+        // A state the teacher was never seen in: the plain evidence rule.
+        assertEquals(EVIDENCE.choose(table(), S, QTable.ALL_ACTIONS), ActionChoice.evidence(60, new QTable())
+                .choose(table(), S, QTable.ALL_ACTIONS));
+    }
 }

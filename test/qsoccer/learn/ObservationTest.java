@@ -67,6 +67,26 @@ class ObservationTest {
                 assertEquals(0, l.table().size(), "only his role's learner in his slot");
             }
         }
+        assertEquals(null, into.taught, "no teacher counts without the switch");
+    }
+
+    @Test
+    void withTeacherEachObservedDecisionIsCountedForTheRole() {
+        LearningTeam team = new LearningTeam(Variant.parse("proposed+observe+evidence+teacher"), TeamSheet.defaultHome(), 1);
+        Policy[] all = new Policy[Match.PLAYERS];
+        Simulation sim = ruleMatch(all);
+        RewardTracker t = Observation.attach(team, Side.AWAY, sim).tracker();
+        int away5 = Match.TEAM_SIZE + 5;
+        Decision d = new Decision(new SplittableRandom(1));
+        d.inputs = 0b100L;
+        d.time = 1.2;
+        t.onDecision(sim.match().player(away5), d, Action.DRIBBLE.id(), all[away5]);
+        t.onDecision(sim.match().player(away5), d, Action.DRIBBLE.id(), all[away5]);
+        // Counted at once, rewarded or not, and shared by the role's learners (transfer).
+        assertEquals(2, team.learner(5).taught.visits(0b100L, Action.DRIBBLE.id()));
+        assertTrue(team.learner(6).taught == team.learner(5).taught);
+        assertTrue(team.learner(1).taught != team.learner(5).taught);
+        assertEquals(0, team.learner(5).table().size());
     }
 
     @Test

@@ -40,10 +40,10 @@ class VariantTest {
     @Test
     void qsoccersSwitchesComposeWithTheThesisOnes() {
         Variant v = Variant.parse("decompose+transfer+network+observe");
-        assertEquals(new Variant(true, true, true, true, false, false, false), v);
+        assertEquals(new Variant(true, true, true, true, false, false, false, false), v);
         assertEquals("decompose+transfer+network+observe", v.name());
         assertEquals(v, Variant.parse("observe+proposed"));
-        assertEquals(new Variant(false, false, false, false, true, true, false), Variant.parse("credit+evidence"));
+        assertEquals(new Variant(false, false, false, false, true, true, false, false), Variant.parse("credit+evidence"));
         assertEquals("evidence+credit", Variant.parse("credit+evidence").name());
         assertEquals(Variant.ENHANCED, Variant.parse("enhanced"));
         assertEquals("enhanced", Variant.parse(Variant.ENHANCED.name()).name());
