@@ -48,10 +48,11 @@ final class TrainCommand implements Command {
               --variant V   proposed, decomposition, transfer, plain (the thesis's),
                             enhanced (qsoccer's best), or switches joined by '+':
                             decompose, transfer, network (the thesis's), observe,
-                            evidence, credit, explore (qsoccer's; e.g.
+                            evidence, credit, explore, teacher (qsoccer's; e.g.
                             decompose+transfer+network+observe)
               --model DIR   the model folder to write
-              --matches N   training matches (default 30)
+              --matches N   training matches (default 30; for enhanced, the length
+                            it was measured at, %d)
               --seed N      the run's seed (default 1); a continued run keeps the
                             model's
               --minutes M   simulated minutes per match (default 10)
@@ -66,7 +67,7 @@ final class TrainCommand implements Command {
               --lockstep    retrain before the next match, not while it is played
                             (then match k+1 plays the networks of match k rather than
                             k-1, as in an experiment and the thesis; slower)
-            """;
+            """.formatted(Variant.ENHANCED_MATCHES);
     }
 
     @Override
@@ -86,7 +87,8 @@ final class TrainCommand implements Command {
         } catch (BadInputException e) {
             throw new BadInputException("--variant: " + e.getMessage());
         }
-        int matches = (int) o.integer("matches", 30, 1, 1_000_000);
+        int matches = (int) o.integer("matches", variant.equals(Variant.ENHANCED) ? Variant.ENHANCED_MATCHES : 30,
+                1, 1_000_000);
         String opponent = Teams.spec("opponent", o.string("opponent", "rule"));
         long seed = o.integer("seed", 1, Long.MIN_VALUE, Long.MAX_VALUE);
         double minutes = o.minutes(10);

@@ -30,7 +30,10 @@ public record Variant(boolean decompose, boolean transfer, boolean network, bool
     public static final Variant TRANSFER = new Variant(false, true, false);
     public static final Variant PLAIN = new Variant(false, false, false);
     /** qsoccer's best measured combination (see the README's "Learning that wins"). */
-    public static final Variant ENHANCED = new Variant(true, true, true, true, true, true, true, true);
+    public static final Variant ENHANCED = new Variant(true, true, true, true, true, false, false, true);
+
+    /** The training matches {@code enhanced} was measured with: {@code train}'s default for it. */
+    public static final int ENHANCED_MATCHES = 60;
 
     /** The switch names in the order {@link #name()} joins them. */
     public static final List<String> SWITCHES = List.of("decompose", "transfer", "network", "observe", "evidence",
