@@ -9,7 +9,8 @@ package qsoccer.knowledge;
  *   <li>d_n earned the reward and the reward event ends its episode, so its target is r;
  *   <li>each earlier d_k gets no immediate reward, so its target is
  *       {@code gamma * maxQ(s_{k+1})}, read after d_{k+1} was updated: walking backward carries
- *       the reward down the chain (thesis Figure 2-3, "update sequences of episodes");
+ *       the reward down the chain (thesis Figure 2-3, "update sequences of episodes"); with
+ *       another {@link #valueRule} (qsoccer's evidence rule) the Q of that rule's choice instead;
  *   <li>each target enters the table through the averaged rule of {@link QTable#update}.
  * </ul>
  * On first visits a chain of three with r = 100 and gamma = 0.9 gets 81, 90, 100.

@@ -8,11 +8,11 @@ import qsoccer.match.Match;
 import qsoccer.match.MatchEvent;
 import qsoccer.match.MatchListener;
 import qsoccer.match.Player;
+import qsoccer.match.Side;
 import qsoccer.policy.Decision;
 import qsoccer.policy.Policy;
 import qsoccer.sim.DecisionListener;
 import qsoccer.sim.Simulation;
-import qsoccer.match.Side;
 
 /**
  * Switch {@code credit} (qsoccer's, not the thesis's): credit that reaches the goal. Figure 5-1's
