@@ -165,9 +165,9 @@ public final class LearningTeam {
      * The 11 policies of this team for one match, in sheet order: the rule keeper, and each
      * learner's brain (his network when the variant has one and it is trained, else his table by
      * his choice rule (the thesis's greedy one, or the evidence rule); an untrained network
-     * learner acts at random), wrapped in exploration when {@code epsilon} is above 0 (with switch {@code explore}, at
-     * {@link ExplorePolicy#WITH_BALL} with the ball and {@link ExplorePolicy#WITHOUT_BALL} without,
-     * instead of {@code epsilon}). Each call builds fresh policies (networks are copied), so
+     * learner acts at random), wrapped in exploration when {@code epsilon} is above 0 (with
+     * switch {@code explore}, at {@link ExplorePolicy#WITH_BALL} with the ball and
+     * {@link ExplorePolicy#WITHOUT_BALL} without, instead of {@code epsilon}). Each call builds fresh policies (networks are copied), so
      * matches on different threads share nothing mutable except the tables being learned.
      * Learners whose networks hold the same weights (same-role learners with transfer) share one
      * network policy within the match, and so its cache of choices: the same choices, a quarter
