@@ -9,7 +9,8 @@ package qsoccer.knowledge;
  *   <li>d_n earned the reward and the reward event ends its episode, so its target is r;
  *   <li>each earlier d_k gets no immediate reward, so its target is
  *       {@code gamma * maxQ(s_{k+1})}, read after d_{k+1} was updated: walking backward carries
- *       the reward down the chain (thesis Figure 2-3, "update sequences of episodes");
+ *       the reward down the chain (thesis Figure 2-3, "update sequences of episodes"); with
+ *       another {@link #valueRule} (qsoccer's evidence rule) the Q of that rule's choice instead;
  *   <li>each target enters the table through the averaged rule of {@link QTable#update}.
  * </ul>
  * On first visits a chain of three with r = 100 and gamma = 0.9 gets 81, 90, 100.
@@ -39,6 +40,8 @@ public final class ExperienceLog {
     private final int[] actions;
     private final double[] times;
     private final double maxSeconds;
+    /** What a next state is worth in a chain's targets (the thesis's: its highest Q). */
+    private ActionChoice valueRule = ActionChoice.GREEDY;
     /** Ring position of the oldest kept decision. */
     private int head;
     private int count;
@@ -64,6 +67,14 @@ public final class ExperienceLog {
         actions = new int[maxDecisions];
         times = new double[maxDecisions];
         this.maxSeconds = maxSeconds;
+    }
+
+    /**
+     * Sets what a next state is worth in the targets {@code gamma * V(s')}: {@link ActionChoice#GREEDY}
+     * (the default) its highest Q, as the thesis's rule has it; another rule the Q of its choice.
+     */
+    public void valueRule(ActionChoice rule) {
+        valueRule = rule;
     }
 
     /** The chain length cap. */
@@ -159,7 +170,7 @@ public final class ExperienceLog {
                     if (newestTime - times[at] > maxSeconds) {
                         break;
                     }
-                    target = gamma * table.maxQ(next);
+                    target = gamma * valueRule.value(table, next);
                 }
                 table.update(inputs[at], actions[at], target);
                 next = inputs[at];

@@ -6,6 +6,7 @@ import java.util.SplittableRandom;
 import java.util.concurrent.Callable;
 
 import qsoccer.action.Action;
+import qsoccer.knowledge.ActionChoice;
 import qsoccer.knowledge.QTable;
 import qsoccer.knowledge.TrainingSet;
 import qsoccer.match.Match;
@@ -39,6 +40,8 @@ public final class LearningTeam {
      * so that the cost per match stays the same as knowledge grows.
      */
     public static final long RETRAIN_STEPS = 20_000;
+    /** The evidence rule's confidence width c (switch {@code evidence}; see {@link ActionChoice#evidence}). */
+    public static final double EVIDENCE_C = 60;
 
     private final Variant variant;
     private final TeamSheet sheet;
@@ -84,10 +87,51 @@ public final class LearningTeam {
                 learners.add(l);
             }
         }
+        QTable[] roleTaught = new QTable[Role.values().length];
+        for (Learner l : learners) {
+            if (variant.teacher()) {
+                if (!variant.transfer()) {
+                    l.taught = new QTable();
+                } else {
+                    if (roleTaught[l.role.ordinal()] == null) {
+                        roleTaught[l.role.ordinal()] = new QTable();
+                    }
+                    l.taught = roleTaught[l.role.ordinal()];
+                }
+            }
+            l.choice = choiceOf(variant, l.taught);
+            l.log.valueRule(l.choice);
+        }
     }
 
     public Variant variant() {
         return variant;
+    }
+
+    /** How a variant's tables choose a state's action and value it: the thesis's greedy rule, or the evidence rule. */
+    private static ActionChoice choiceOf(Variant v, QTable taught) {
+        if (!v.evidence()) {
+            return ActionChoice.GREEDY;
+        }
+        return taught == null ? ActionChoice.evidence(EVIDENCE_C) : ActionChoice.evidence(EVIDENCE_C, taught);
+    }
+
+    /**
+     * The learner whose table an observed opponent's decisions go into (switch {@code observe}):
+     * the one in the same sheet slot when he has the same role, else the first of that role;
+     * null for a role the team has no learner of (the keeper).
+     */
+    Learner observerOf(int slot, Role role) {
+        Learner same = bySlot[slot];
+        if (same != null && same.role == role) {
+            return same;
+        }
+        for (Learner l : learners) {
+            if (l.role == role) {
+                return l;
+            }
+        }
+        return null;
     }
 
     public TeamSheet sheet() {
@@ -119,9 +163,11 @@ public final class LearningTeam {
 
     /**
      * The 11 policies of this team for one match, in sheet order: the rule keeper, and each
-     * learner's brain (his network when the variant has one and it is trained, else greedy on his
-     * table; an untrained network learner acts at random), wrapped in exploration when
-     * {@code epsilon} is above 0. Each call builds fresh policies (networks are copied), so
+     * learner's brain (his network when the variant has one and it is trained, else his table by
+     * his choice rule (the thesis's greedy one, or the evidence rule); an untrained network
+     * learner acts at random), wrapped in exploration when {@code epsilon} is above 0 (with
+     * switch {@code explore}, at {@link ExplorePolicy#WITH_BALL} with the ball and
+     * {@link ExplorePolicy#WITHOUT_BALL} without, instead of {@code epsilon}). Each call builds fresh policies (networks are copied), so
      * matches on different threads share nothing mutable except the tables being learned.
      * Learners whose networks hold the same weights (same-role learners with transfer) share one
      * network policy within the match, and so its cache of choices: the same choices, a quarter
@@ -153,9 +199,15 @@ public final class LearningTeam {
             if (variant.network()) {
                 brain = l.network == null ? new RandomPolicy() : sharedBrain(brains, l.network, explain);
             } else {
-                brain = new TablePolicy(l.table);
+                brain = new TablePolicy(l.table, l.choice);
             }
-            p[k] = epsilon > 0 ? new ExplorePolicy(brain, epsilon) : brain;
+            if (epsilon <= 0) {
+                p[k] = brain;
+            } else if (variant.explore()) {
+                p[k] = new ExplorePolicy(brain, ExplorePolicy.WITH_BALL, ExplorePolicy.WITHOUT_BALL);
+            } else {
+                p[k] = new ExplorePolicy(brain, epsilon);
+            }
         }
         return p;
     }
@@ -324,7 +376,8 @@ public final class LearningTeam {
             // the network. In lockstep nothing else touches them until the retraining is done.
             QTable data = overlap ? l.table.copy() : l.table;
             Network start = l.network == null ? null : overlap ? l.network.copy() : l.network;
-            tasks.add(() -> retrain(l, data, start, match));
+            ActionChoice rule = overlap && l.taught != null ? choiceOf(variant, l.taught.copy()) : l.choice;
+            tasks.add(() -> retrain(l, data, start, match, rule));
         }
         // In lockstep this thread joins at once and is one of the retraining threads; overlapped,
         // it plays the next match first and then helps with what is left.
@@ -377,9 +430,9 @@ public final class LearningTeam {
      * Filters one learner's data (overlapped, a copy of it) into a training set and retrains
      * {@code start} on it, his network (overlapped, a copy), or a new one on his first retraining.
      */
-    private Retrained retrain(Learner l, QTable data, Network start, int match) {
+    private Retrained retrain(Learner l, QTable data, Network start, int match, ActionChoice rule) {
         long t0 = System.nanoTime();
-        TrainingSet set = TrainingSet.build(data);
+        TrainingSet set = TrainingSet.build(data, rule);
         long t1 = System.nanoTime();
         if (set.size() == 0) {
             return new Retrained(l, null, null, t1 - t0, 0);
