@@ -303,14 +303,7 @@ final class Progress {
 
     /** A duration in words: {@code 42 s}, {@code 2 min 05 s}, {@code 1 h 03 min}. */
     static String duration(double s) {
-        long t = Math.round(Math.max(0, s));
-        if (t < 60) {
-            return t + " s";
-        }
-        if (t < 3600) {
-            return String.format(Locale.ROOT, "%d min %02d s", t / 60, t % 60);
-        }
-        return String.format(Locale.ROOT, "%d h %02d min", t / 3600, t / 60 % 60);
+        return qsoccer.io.Messages.duration(s);
     }
 
     /** A duration as a clock: {@code 0:42}, {@code 2:05}, {@code 1:03:00}. */

@@ -4,6 +4,7 @@ import java.io.PrintStream;
 import java.util.List;
 import java.util.Locale;
 
+import qsoccer.io.Messages;
 import qsoccer.learn.LearningTeam;
 import qsoccer.learn.TrainingRun;
 import qsoccer.learn.Variant;
@@ -49,7 +50,7 @@ public final class JobList {
             longest = Math.max(longest, seconds);
             total += seconds;
             out.printf(Locale.ROOT, "shard %d/%d: %d %s, %,d training and %,d evaluation matches, about %s on one core%n",
-                    k, shards, mine.size(), mine.size() == 1 ? "job" : "jobs", training, evaluation, duration(seconds));
+                    k, shards, mine.size(), mine.size() == 1 ? "job" : "jobs", training, evaluation, Messages.duration(seconds));
         }
         long training = jobs.stream().filter(Shard.Job::learns).count() * trainPerJob;
         long evaluation = jobs.stream().mapToLong(j -> j.learns() ? evalLearning : evalReference).sum();
@@ -58,7 +59,7 @@ public final class JobList {
                         : Double.toString(c.minutes()));
         out.printf(Locale.ROOT, "estimate: %.2f core-hours in all, the longest shard about %s on one core (measured here:"
                 + " %.2f s a training match, %.2f s an evaluation match; later training matches, with more experience"
-                + " to filter and learn, cost more than these first ones)%n", total / 3600, duration(longest),
+                + " to filter and learn, cost more than these first ones)%n", total / 3600, Messages.duration(longest),
                 speed.training(), speed.evaluation());
     }
 
@@ -90,13 +91,4 @@ public final class JobList {
         return new Speed(training, evaluation);
     }
 
-    static String duration(double s) {
-        if (s < 60) {
-            return String.format(Locale.ROOT, "%.0f s", s);
-        }
-        if (s < 3600) {
-            return String.format(Locale.ROOT, "%d min %02d s", (long) (s / 60), (long) (s % 60));
-        }
-        return String.format(Locale.ROOT, "%d h %02d min", (long) (s / 3600), (long) (s % 3600 / 60));
-    }
 }

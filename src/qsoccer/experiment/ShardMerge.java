@@ -51,7 +51,8 @@ public final class ShardMerge {
         Path first = null;
         Map<Integer, Path> byIndex = new LinkedHashMap<>();
         int count = -1;
-        List<Part> parts = new ArrayList<>();
+        List<ExperimentRunner> runners = new ArrayList<>();
+        List<Shard> shards = new ArrayList<>();
         ExperimentConfig config = null;
         for (Path dir : dirs) {
             Path record = dir.resolve(ExperimentRunner.ARGS_FILE);
@@ -97,7 +98,8 @@ public final class ShardMerge {
             }
             ExperimentRunner runner = new ExperimentRunner(config, shard, dir, 1, null, keepsReplays
                     ? (sim, seed, file) -> { } : null);
-            parts.add(new Part(dir, shard, runner, null));
+            runners.add(runner);
+            shards.add(shard);
         }
         for (int k = 1; k <= count; k++) {
             if (!byIndex.containsKey(k)) {
@@ -111,11 +113,12 @@ public final class ShardMerge {
                         + String.join(", ", given) + ")");
             }
         }
-        List<Part> checked = new ArrayList<>();
-        for (Part p : parts) {
-            checked.add(new Part(p.dir(), p.shard(), p.runner(), p.runner().finishedRows()));
+        // Every shard's arguments and place are checked before any shard's files are read.
+        List<Part> parts = new ArrayList<>();
+        for (int i = 0; i < runners.size(); i++) {
+            parts.add(new Part(dirs.get(i), shards.get(i), runners.get(i), runners.get(i).finishedRows()));
         }
-        return new ShardMerge(config, checked);
+        return new ShardMerge(config, parts);
     }
 
     private static ExperimentConfig configOf(Path record, String args) {
@@ -174,9 +177,9 @@ public final class ShardMerge {
             throw new BadInputException("--out: cannot make " + out + ": " + AtomicFiles.describe(e));
         }
         try (FolderLock lock = FolderLock.acquire(out, "--out", "another experiment")) {
-            AtomicFiles.writeText(out.resolve(ExperimentRunner.ARGS_FILE), w -> w.append("# qsoccer experiment\n")
-                    .append(config.describe()));
+            // The folder a whole run of this experiment writes: its record, paths and file names.
             ExperimentRunner whole = new ExperimentRunner(config, out, 1, null);
+            AtomicFiles.writeText(out.resolve(ExperimentRunner.ARGS_FILE), w -> w.append(whole.record()));
             for (Part p : parts) {
                 for (Shard.Job j : Shard.jobs(config, p.shard().count())) {
                     if (!p.shard().holds(j) || !j.learns()) {

@@ -32,4 +32,16 @@ public final class Messages {
         }
         return sb.toString();
     }
+
+    /** A duration in words, rounded to the second: {@code 42 s}, {@code 2 min 05 s}, {@code 1 h 03 min}. */
+    public static String duration(double seconds) {
+        long t = Math.round(Math.max(0, seconds));
+        if (t < 60) {
+            return t + " s";
+        }
+        if (t < 3600) {
+            return String.format(java.util.Locale.ROOT, "%d min %02d s", t / 60, t % 60);
+        }
+        return String.format(java.util.Locale.ROOT, "%d h %02d min", t / 3600, t / 60 % 60);
+    }
 }

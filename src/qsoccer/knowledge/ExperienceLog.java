@@ -36,15 +36,10 @@ public final class ExperienceLog {
     /** The default discount. */
     public static final double DEFAULT_GAMMA = 0.9;
 
-    private final long[] inputs;
-    private final int[] actions;
-    private final double[] times;
+    private final DecisionRing ring;
     private final double maxSeconds;
     /** What a next state is worth in a chain's targets (the thesis's: its highest Q). */
     private ActionChoice valueRule = ActionChoice.GREEDY;
-    /** Ring position of the oldest kept decision. */
-    private int head;
-    private int count;
 
     /** A log with the default caps: 64 decisions, no time limit. */
     public ExperienceLog() {
@@ -63,9 +58,7 @@ public final class ExperienceLog {
         if (!(maxSeconds > 0)) {
             throw new IllegalArgumentException("maxSeconds " + maxSeconds + " is not positive");
         }
-        inputs = new long[maxDecisions];
-        actions = new int[maxDecisions];
-        times = new double[maxDecisions];
+        ring = new DecisionRing(maxDecisions);
         this.maxSeconds = maxSeconds;
     }
 
@@ -79,7 +72,7 @@ public final class ExperienceLog {
 
     /** The chain length cap. */
     public int maxDecisions() {
-        return inputs.length;
+        return ring.capacity();
     }
 
     /** The chain age cap in seconds (infinite for none). */
@@ -89,7 +82,7 @@ public final class ExperienceLog {
 
     /** The number of decisions waiting for a reward (at most {@link #maxDecisions()}). */
     public int size() {
-        return count;
+        return ring.count;
     }
 
     /**
@@ -98,19 +91,7 @@ public final class ExperienceLog {
      * @param time match time in seconds, not decreasing within a match
      */
     public void record(long inputs, int action, double time) {
-        QTable.check(inputs, action);
-        int cap = this.inputs.length;
-        int at;
-        if (count < cap) {
-            at = (head + count) % cap;
-            count++;
-        } else {
-            at = head;
-            head = (head + 1) % cap;
-        }
-        this.inputs[at] = inputs;
-        actions[at] = action;
-        times[at] = time;
+        ring.record(inputs, action, time);
     }
 
     /**
@@ -143,49 +124,48 @@ public final class ExperienceLog {
         if (!(gamma >= 0 && gamma <= 1)) {
             throw new IllegalArgumentException("gamma " + gamma + " is not in [0, 1]");
         }
-        if (later >= count) {
+        if (later >= ring.count) {
             return 0;
         }
         int keep = later;
-        count -= keep;
+        ring.count -= keep;
         int updated = rewardAll(r, table, gamma);
         // Bring back the kept newest decisions, which follow the rewarded part in the ring.
-        count = keep;
+        ring.count = keep;
         return updated;
     }
 
     /** Rewards the whole chain as it stands ({@code count} decisions from {@code head}) and empties it. */
     private int rewardAll(double r, QTable table, double gamma) {
-        int cap = inputs.length;
+        int cap = ring.capacity();
         int updated = 0;
-        if (count > 0) {
-            int newest = (head + count - 1) % cap;
-            double newestTime = times[newest];
+        if (ring.count > 0) {
+            int newest = (ring.head + ring.count - 1) % cap;
+            double newestTime = ring.times[newest];
             double target = r;
             long next = 0;
-            for (int k = 0; k < count; k++) {
+            for (int k = 0; k < ring.count; k++) {
                 int at = (newest - k + cap) % cap;
                 if (k > 0) {
                     // Times do not decrease along the chain, so everything further back is older still.
-                    if (newestTime - times[at] > maxSeconds) {
+                    if (newestTime - ring.times[at] > maxSeconds) {
                         break;
                     }
                     target = gamma * valueRule.value(table, next);
                 }
-                table.update(inputs[at], actions[at], target);
-                next = inputs[at];
+                table.update(ring.inputs[at], ring.actions[at], target);
+                next = ring.inputs[at];
                 updated++;
             }
             // The rewarded decisions leave the chain; what follows them (if any) starts it anew.
-            head = (head + count) % cap;
+            ring.head = (ring.head + ring.count) % cap;
         }
-        count = 0;
+        ring.count = 0;
         return updated;
     }
 
     /** Drops every pending decision unrewarded (end of match, or a new match). */
     public void clear() {
-        head = 0;
-        count = 0;
+        ring.clear();
     }
 }

@@ -14,11 +14,7 @@ public final class PossessionChain {
     /** The default ring size. */
     public static final int DEFAULT_CAPACITY = 256;
 
-    private final long[] inputs;
-    private final int[] actions;
-    private final double[] times;
-    private int head;
-    private int count;
+    private final DecisionRing ring;
     /** Records since the start of the chain of the decision that shot, or -1 (see {@link #markShot}). */
     private long shotAt = -1;
     private long recorded;
@@ -33,31 +29,17 @@ public final class PossessionChain {
         if (capacity < 1) {
             throw new IllegalArgumentException("capacity " + capacity + " is not positive");
         }
-        inputs = new long[capacity];
-        actions = new int[capacity];
-        times = new double[capacity];
+        ring = new DecisionRing(capacity);
     }
 
     /** The decisions kept. */
     public int size() {
-        return count;
+        return ring.count;
     }
 
     /** Logs a decision at match time {@code time} (not decreasing). */
     public void record(long in, int action, double time) {
-        QTable.check(in, action);
-        int cap = inputs.length;
-        int at;
-        if (count < cap) {
-            at = (head + count) % cap;
-            count++;
-        } else {
-            at = head;
-            head = (head + 1) % cap;
-        }
-        inputs[at] = in;
-        actions[at] = action;
-        times[at] = time;
+        ring.record(in, action, time);
         recorded++;
     }
 
@@ -74,23 +56,21 @@ public final class PossessionChain {
      * @return the number of decisions updated
      */
     public int credit(double goalTime, double g, double decay, boolean shot, QTable table) {
-        int cap = inputs.length;
-        long firstKept = recorded - count;
-        for (int k = 0; k < count; k++) {
-            int at = (head + k) % cap;
+        long firstKept = recorded - ring.count;
+        for (int k = 0; k < ring.count; k++) {
+            int at = ring.at(k);
             boolean isShot = shot && firstKept + k == shotAt;
-            double target = isShot ? g : g * Math.pow(decay, Math.max(0, goalTime - times[at]));
-            table.update(inputs[at], actions[at], target);
+            double target = isShot ? g : g * Math.pow(decay, Math.max(0, goalTime - ring.times[at]));
+            table.update(ring.inputs[at], ring.actions[at], target);
         }
-        int n = count;
+        int n = ring.count;
         clear();
         return n;
     }
 
     /** A new possession (or match): forgets the decisions. */
     public void clear() {
-        head = 0;
-        count = 0;
+        ring.clear();
         shotAt = -1;
         recorded = 0;
     }
